@@ -15,6 +15,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+/// s if finite, else 0 (the signal-speed maximum skips non-finite particles).
+double finite_or_zero(double s) { return std::isfinite(s) ? s : 0.0; }
+
 /// Per-particle failure codes of one step (status_).
 enum StepStatus : signed char {
   kOk = 0,
@@ -110,6 +113,7 @@ void Simulation::setup_particles() {
   ax_.assign(n, 0.0);
   ay_.assign(n, 0.0);
   rho_.assign(n, rho0_);
+  rho_next_.assign(n, rho0_);
   c_.assign(n, 0.0);
   state_.assign(n, cfg_.material.initial);
   bstate_ = cfg_.material.initial;
@@ -302,18 +306,20 @@ void Simulation::compact_neighbor_table() {
   nb_gy_.assign(size, 0.0);
 }
 
-void Simulation::map_reference_gradients() {
+void Simulation::map_reference_row(int a, const Mat2& F) {
   // Total Lagrangian: grad_x f = grad_X f F^-1, so G_ab = F_a^-T G0_ab.
-#pragma omp parallel for if (parallel_) schedule(static)
-  for (int a = 0; a < n_op_; ++a) {
-    const Mat2 Fit = F_[a].inverse().transpose();
-    const std::size_t off = static_cast<std::size_t>(a) * stride_;
-    for (int k = 0; k < nb_count_[a]; ++k) {
-      const Vec2 g = Fit * Vec2(nb_g0x_[off + k], nb_g0y_[off + k]);
-      nb_gx_[off + k] = g(0);
-      nb_gy_[off + k] = g(1);
-    }
+  const Mat2 Fit = F.inverse().transpose();
+  const std::size_t off = static_cast<std::size_t>(a) * stride_;
+  for (int k = 0; k < nb_count_[a]; ++k) {
+    const Vec2 g = Fit * Vec2(nb_g0x_[off + k], nb_g0y_[off + k]);
+    nb_gx_[off + k] = g(0);
+    nb_gy_[off + k] = g(1);
   }
+}
+
+void Simulation::map_reference_gradients() {
+#pragma omp parallel for if (parallel_) schedule(static)
+  for (int a = 0; a < n_op_; ++a) map_reference_row(a, F_[a]);
 }
 
 void Simulation::rebuild_operators() {
@@ -334,41 +340,38 @@ Mat2 Simulation::homogeneous_F(double gamma) const {
   return F;
 }
 
-void Simulation::compute_F(std::vector<Mat2>& F) {
-  const FFormula formula = cfg_.options.f_formula;
-  const bool eq11 = cfg_.options.f_operator == FOperator::eq11;
+bool Simulation::deformation_gradient(int a, Mat2& f) const {
+  const std::size_t off = static_cast<std::size_t>(a) * stride_;
+  if (cfg_.options.f_operator == FOperator::eq11) {
+    MpsDeformation md;
+    for (int k = 0; k < nb_count_[a]; ++k) {
+      const int b = nb_idx_[off + k];
+      md.add(nb_w_[off + k], X_[b] - X_[a], Y_[b] - Y_[a], x_[b] - x_[a], y_[b] - y_[a]);
+    }
+    return md.compute(cfg_.options.f_formula, f);
+  }
+  // F = [sum x_ab (x) G_ab][sum X_ab (x) G_ab]^-1 (the second factor is I for SSPH).
   const bool reference = cfg_.options.configuration == Configuration::reference;
-  const std::vector<double>& gx = reference ? nb_g0x_ : nb_gx_;
-  const std::vector<double>& gy = reference ? nb_g0y_ : nb_gy_;
+  const double* gx = (reference ? nb_g0x_ : nb_gx_).data();
+  const double* gy = (reference ? nb_g0y_ : nb_gy_).data();
+  Mat2 A = Mat2::Zero(), B = Mat2::Zero();
+  for (int k = 0; k < nb_count_[a]; ++k) {
+    const int b = nb_idx_[off + k];
+    const Vec2 g(gx[off + k], gy[off + k]);
+    A += Vec2(X_[b] - X_[a], Y_[b] - Y_[a]) * g.transpose();
+    B += Vec2(x_[b] - x_[a], y_[b] - y_[a]) * g.transpose();
+  }
+  const double det = A.determinant();
+  if (!(std::abs(det) > 1e-12 * A.cwiseAbs().maxCoeff() * A.cwiseAbs().maxCoeff())) return false;
+  f = B * A.inverse();
+  return f.allFinite();
+}
+
+void Simulation::compute_F(std::vector<Mat2>& F) {
 #pragma omp parallel for if (parallel_) schedule(static)
   for (int a = 0; a < n_op_; ++a) {
-    const std::size_t off = static_cast<std::size_t>(a) * stride_;
     Mat2 f;
-    bool ok;
-    if (eq11) {
-      MpsDeformation md;
-      for (int k = 0; k < nb_count_[a]; ++k) {
-        const int b = nb_idx_[off + k];
-        md.add(nb_w_[off + k], X_[b] - X_[a], Y_[b] - Y_[a], x_[b] - x_[a], y_[b] - y_[a]);
-      }
-      ok = md.compute(formula, f);
-    } else {
-      // F = [sum x_ab (x) G_ab][sum X_ab (x) G_ab]^-1 (the second factor is I for SSPH).
-      Mat2 A = Mat2::Zero(), B = Mat2::Zero();
-      for (int k = 0; k < nb_count_[a]; ++k) {
-        const int b = nb_idx_[off + k];
-        const Vec2 g(gx[off + k], gy[off + k]);
-        A += Vec2(X_[b] - X_[a], Y_[b] - Y_[a]) * g.transpose();
-        B += Vec2(x_[b] - x_[a], y_[b] - y_[a]) * g.transpose();
-      }
-      const double det = A.determinant();
-      ok = std::abs(det) > 1e-12 * A.cwiseAbs().maxCoeff() * A.cwiseAbs().maxCoeff();
-      if (ok) {
-        f = B * A.inverse();
-        ok = f.allFinite();
-      }
-    }
-    if (ok)
+    if (deformation_gradient(a, f))
       F[a] = f;
     else if (status_[a] == kOk)
       status_[a] = kSingularF;
@@ -396,93 +399,102 @@ Mat2 Simulation::velocity_gradient(int a) const {
   return L / rho_[a];
 }
 
-void Simulation::compute_accelerations() {
+Vec2 Simulation::acceleration(int a) const {
   const bool sum_form = cfg_.options.divergence == DivergenceForm::sum;
   const double alpha = cfg_.options.av_alpha, beta = cfg_.options.av_beta;
   const bool av = alpha > 0.0 || beta > 0.0;
   const double h = kernel_.h();
   const double chg = cfg_.options.hourglass;
+  const std::size_t off = static_cast<std::size_t>(a) * stride_;
+  const double ra = rho_[a];
+  double axa = 0.0, aya = 0.0;
+  if (sum_form) {
+    // Eq. (10) / SPH: a_a = sum_b m_b (sig_a/rho_a^2 + sig_b/rho_b^2) . [K^-1 P_b W_ab]_{1:2}
+    //               = sum_b rho_b (sig_a/rho_a^2 + sig_b/rho_b^2) . G_ab.
+    const double ia2 = 1.0 / (ra * ra);
+    const double cxx = sxx_[a] * ia2, cyy = syy_[a] * ia2, cxy = sxy_[a] * ia2;
+    for (int k = 0; k < nb_count_[a]; ++k) {
+      const int b = nb_idx_[off + k];
+      const double rb = rho_[b], ib = 1.0 / rb;
+      const double txx = rb * cxx + sxx_[b] * ib, tyy = rb * cyy + syy_[b] * ib;
+      const double txy = rb * cxy + sxy_[b] * ib;
+      const double gx = nb_gx_[off + k], gy = nb_gy_[off + k];
+      axa += txx * gx + txy * gy;
+      aya += txy * gx + tyy * gy;
+    }
+  } else {
+    // Difference form: a_a = (1/rho_a) sum_b (sig_b - sig_a) . G_ab (zero for uniform sig).
+    for (int k = 0; k < nb_count_[a]; ++k) {
+      const int b = nb_idx_[off + k];
+      const double gx = nb_gx_[off + k], gy = nb_gy_[off + k];
+      const double dxy = sxy_[b] - sxy_[a];
+      axa += (sxx_[b] - sxx_[a]) * gx + dxy * gy;
+      aya += dxy * gx + (syy_[b] - syy_[a]) * gy;
+    }
+    axa /= ra;
+    aya /= ra;
+  }
+  if (av) {
+    // Monaghan (1992) artificial viscosity Pi_ab, added as -sum_b rho_b Pi_ab G_ab.
+    for (int k = 0; k < nb_count_[a]; ++k) {
+      const int b = nb_idx_[off + k];
+      const double xab = x_[a] - x_[b], yab = y_[a] - y_[b];
+      const double vr = (vx_[a] - vx_[b]) * xab + (vy_[a] - vy_[b]) * yab;
+      if (vr >= 0.0) continue;
+      const double mu = h * vr / (xab * xab + yab * yab + 0.01 * h * h);
+      const double pi_ab =
+          (-alpha * 0.5 * (c_[a] + c_[b]) * mu + beta * mu * mu) / (0.5 * (ra + rho_[b]));
+      axa -= rho_[b] * pi_ab * nb_gx_[off + k];
+      aya -= rho_[b] * pi_ab * nb_gy_[off + k];
+    }
+  }
+  if (chg > 0.0) {
+    // Hourglass control: pull x_ab towards the affine prediction (F_a + F_b)/2 X_ab.
+    const double Ma = rho_[a] * c_[a] * c_[a];
+    double fx = 0.0, fy = 0.0;
+    for (int k = 0; k < nb_count_[a]; ++k) {
+      const int b = nb_idx_[off + k];
+      const double Xab = X_[b] - X_[a], Yab = Y_[b] - Y_[a];
+      const Mat2 Fm = 0.5 * (F_[a] + F_[b]);
+      const double ex = x_[b] - x_[a] - (Fm(0, 0) * Xab + Fm(0, 1) * Yab);
+      const double ey = y_[b] - y_[a] - (Fm(1, 0) * Xab + Fm(1, 1) * Yab);
+      const double Mab = 0.5 * (Ma + rho_[b] * c_[b] * c_[b]);
+      const double f = Mab * nb_w_[off + k] / (Xab * Xab + Yab * Yab);
+      fx += f * ex;
+      fy += f * ey;
+    }
+    // f_a / m_a with V_a / m_a = 1 / rho_a
+    axa += chg * fx / ra;
+    aya += chg * fy / ra;
+  }
+  return Vec2(axa, aya);
+}
+
+void Simulation::compute_accelerations() {
 #pragma omp parallel for if (parallel_) schedule(static)
   for (int a = 0; a < n_free_; ++a) {
-    const std::size_t off = static_cast<std::size_t>(a) * stride_;
-    const double ra = rho_[a];
-    double axa = 0.0, aya = 0.0;
-    if (sum_form) {
-      // Eq. (10) / SPH: a_a = sum_b m_b (sig_a/rho_a^2 + sig_b/rho_b^2) . [K^-1 P_b W_ab]_{1:2}
-      //               = sum_b rho_b (sig_a/rho_a^2 + sig_b/rho_b^2) . G_ab.
-      const double ia2 = 1.0 / (ra * ra);
-      const double cxx = sxx_[a] * ia2, cyy = syy_[a] * ia2, cxy = sxy_[a] * ia2;
-      for (int k = 0; k < nb_count_[a]; ++k) {
-        const int b = nb_idx_[off + k];
-        const double rb = rho_[b], ib = 1.0 / rb;
-        const double txx = rb * cxx + sxx_[b] * ib, tyy = rb * cyy + syy_[b] * ib;
-        const double txy = rb * cxy + sxy_[b] * ib;
-        const double gx = nb_gx_[off + k], gy = nb_gy_[off + k];
-        axa += txx * gx + txy * gy;
-        aya += txy * gx + tyy * gy;
-      }
-    } else {
-      // Difference form: a_a = (1/rho_a) sum_b (sig_b - sig_a) . G_ab (zero for uniform sig).
-      for (int k = 0; k < nb_count_[a]; ++k) {
-        const int b = nb_idx_[off + k];
-        const double gx = nb_gx_[off + k], gy = nb_gy_[off + k];
-        const double dxy = sxy_[b] - sxy_[a];
-        axa += (sxx_[b] - sxx_[a]) * gx + dxy * gy;
-        aya += dxy * gx + (syy_[b] - syy_[a]) * gy;
-      }
-      axa /= ra;
-      aya /= ra;
-    }
-    if (av) {
-      // Monaghan (1992) artificial viscosity Pi_ab, added as -sum_b rho_b Pi_ab G_ab.
-      for (int k = 0; k < nb_count_[a]; ++k) {
-        const int b = nb_idx_[off + k];
-        const double xab = x_[a] - x_[b], yab = y_[a] - y_[b];
-        const double vr = (vx_[a] - vx_[b]) * xab + (vy_[a] - vy_[b]) * yab;
-        if (vr >= 0.0) continue;
-        const double mu = h * vr / (xab * xab + yab * yab + 0.01 * h * h);
-        const double pi_ab =
-            (-alpha * 0.5 * (c_[a] + c_[b]) * mu + beta * mu * mu) / (0.5 * (ra + rho_[b]));
-        axa -= rho_[b] * pi_ab * nb_gx_[off + k];
-        aya -= rho_[b] * pi_ab * nb_gy_[off + k];
-      }
-    }
-    if (chg > 0.0) {
-      // Hourglass control: pull x_ab towards the affine prediction (F_a + F_b)/2 X_ab.
-      const double Ma = rho_[a] * c_[a] * c_[a];
-      double fx = 0.0, fy = 0.0;
-      for (int k = 0; k < nb_count_[a]; ++k) {
-        const int b = nb_idx_[off + k];
-        const double Xab = X_[b] - X_[a], Yab = Y_[b] - Y_[a];
-        const Mat2 Fm = 0.5 * (F_[a] + F_[b]);
-        const double ex = x_[b] - x_[a] - (Fm(0, 0) * Xab + Fm(0, 1) * Yab);
-        const double ey = y_[b] - y_[a] - (Fm(1, 0) * Xab + Fm(1, 1) * Yab);
-        const double Mab = 0.5 * (Ma + rho_[b] * c_[b] * c_[b]);
-        const double f = Mab * nb_w_[off + k] / (Xab * Xab + Yab * Yab);
-        fx += f * ex;
-        fy += f * ey;
-      }
-      // f_a / m_a with V_a / m_a = 1 / rho_a
-      axa += chg * fx / ra;
-      aya += chg * fy / ra;
-    }
-    ax_[a] = axa;
-    ay_[a] = aya;
+    const Vec2 acc = acceleration(a);
+    ax_[a] = acc(0);
+    ay_[a] = acc(1);
   }
 }
 
 void Simulation::update_wave_speeds() {
+  signal_speed_valid_ = false;
 #pragma omp parallel for if (parallel_) schedule(static)
   for (int p = 0; p < n_total_; ++p) c_[p] = model_->wave_speed(state_[p], rho_[p]);
 }
 
 double Simulation::stable_dt() const {
-  double m = 0.0;  // max of finite values >= 0: exact for any thread count
+  if (!signal_speed_valid_) {
+    double m = 0.0;  // max of finite values >= 0: exact for any thread count
 #pragma omp parallel for if (parallel_) schedule(static) reduction(max : m)
-  for (int p = 0; p < n_total_; ++p) {
-    const double s = c_[p] + std::hypot(vx_[p], vy_[p]);
-    m = std::max(m, std::isfinite(s) ? s : 0.0);
+    for (int p = 0; p < n_total_; ++p)
+      m = std::max(m, finite_or_zero(c_[p] + std::hypot(vx_[p], vy_[p])));
+    signal_speed_max_ = m;
+    signal_speed_valid_ = true;
   }
+  const double m = signal_speed_max_;
   double dt = m > 0.0 ? cfg_.cfl * kernel_.h() / m : cfg_.cfl * kernel_.h();
   if (cfg_.options.viscosity > 0.0) {
     // Explicit diffusion limit of the viscous term (rho dv/dt ~ eta lap v).
@@ -501,6 +513,7 @@ void Simulation::set_position(int p, double x, double y) {
 }
 
 void Simulation::set_velocity(int p, double vx, double vy) {
+  signal_speed_valid_ = false;
   vx_[p] = vx;
   vy_[p] = vy;
 }
@@ -542,61 +555,74 @@ bool Simulation::advance(double dt, double t1) {
   const double kick = steps_ == 0 ? 0.5 * dt : 0.5 * (dt_prev_ + dt);
   std::fill(status_.begin(), status_.end(), kOk);
 
-  // 1-2. accelerations at x^n, kick.
-  compute_accelerations();
+  // 1-2. accelerations at x^n, kick. Without artificial viscosity an acceleration reads no
+  // velocity, so each particle is kicked as soon as its acceleration is known.
+  if (cfg_.options.av_alpha > 0.0 || cfg_.options.av_beta > 0.0) {
+    compute_accelerations();
 #pragma omp parallel for if (parallel_) schedule(static)
-  for (int a = 0; a < n_free_; ++a) {
-    vx_[a] += kick * ax_[a];
-    vy_[a] += kick * ay_[a];
+    for (int a = 0; a < n_free_; ++a) {
+      vx_[a] += kick * ax_[a];
+      vy_[a] += kick * ay_[a];
+    }
+  } else {
+#pragma omp parallel for if (parallel_) schedule(static)
+    for (int a = 0; a < n_free_; ++a) {
+      const Vec2 acc = acceleration(a);
+      ax_[a] = acc(0);
+      ay_[a] = acc(1);
+      vx_[a] += kick * ax_[a];
+      vy_[a] += kick * ay_[a];
+    }
   }
+  signal_speed_valid_ = false;
   for (int p = n_free_; p < n_total_; ++p) {
     vx_[p] = rate_ * Y_[p];
     vy_[p] = 0.0;
   }
-  // 3. L_A with the operator at x^n.
+  // 3-4. L_A with the operator at x^n, and the drift (L_A reads no position).
 #pragma omp parallel for if (parallel_) schedule(static)
-  for (int a = 0; a < n_op_; ++a) L_A_[a] = velocity_gradient(a);
-    // 4. drift, operator at x^{n+1}.
-#pragma omp parallel for if (parallel_) schedule(static)
-  for (int a = 0; a < n_free_; ++a) {
-    x_[a] += dt * vx_[a];
-    y_[a] += dt * vy_[a];
+  for (int a = 0; a < n_op_; ++a) {
+    L_A_[a] = velocity_gradient(a);
+    if (a < n_free_) {
+      x_[a] += dt * vx_[a];
+      y_[a] += dt * vy_[a];
+    }
   }
   for (int p = n_free_; p < n_total_; ++p) {
     x_[p] = X_[p] + gamma1 * Y_[p];
     y_[p] = Y_[p];
   }
-  if (!reference) {
-    build_operators(x_, y_, false, nb_gx_, nb_gy_);
-    for (int a = 0; a < n_op_; ++a)
-      if (mode_[a] == kSolveFailed) status_[a] = kSingularK;
-  }
-  // 5. F^{n+1} (Eq. (11)); prescribed particles without own state: exact.
-  compute_F(F_new_);
+  // Operator at x^{n+1} (current configuration).
+  if (!reference) build_operators(x_, y_, false, nb_gx_, nb_gy_);
+  // 5-8, one pass per particle, which reads only its own table row and its neighbours'
+  // positions, velocities and (old) densities: F^{n+1} (Eq. (11)); reference configuration:
+  // G_ab = F^{n+1}^-T G0_ab; L = (L_A + L_B)/2; density (into rho_next_, so the neighbours'
+  // L_B still see rho^n); stress. Prescribed particles without own state: exact F.
   const Mat2 Fh_n = homogeneous_F(gamma_), Fh_1 = homogeneous_F(gamma1);
   for (int p = n_op_; p < n_total_; ++p) F_new_[p] = Fh_1;
-  if (reference) {
-    std::swap(F_, F_new_);
-    map_reference_gradients();  // G at x^{n+1} uses F^{n+1}
-    std::swap(F_, F_new_);
-  }
-  // 6-8. L, density, stress.
   const bool continuity = cfg_.options.density_update == DensityUpdate::continuity;
   const models::RateKind kind = cfg_.rate;
-  // L first for every particle (it reads the neighbours' densities), then the updates.
-#pragma omp parallel for if (parallel_) schedule(static)
-  for (int a = 0; a < n_op_; ++a) L_[a] = 0.5 * (L_A_[a] + velocity_gradient(a));
 #pragma omp parallel for if (parallel_) schedule(static)
   for (int a = 0; a < n_op_; ++a) {
-    const Mat2 L = L_[a];
+    if (!reference && mode_[a] == kSolveFailed) status_[a] = kSingularK;
+    Mat2 f;
+    if (deformation_gradient(a, f))
+      F_new_[a] = f;
+    else if (status_[a] == kOk)
+      status_[a] = kSingularF;
+    if (reference) map_reference_row(a, F_new_[a]);  // G at x^{n+1} uses F^{n+1}
+    const Mat2 L = 0.5 * (L_A_[a] + velocity_gradient(a));
+    L_[a] = L;
     const double det = F_new_[a].determinant();
     if (status_[a] == kOk && !(det > 0.0)) status_[a] = kInvertedF;
+    double rho = rho_[a];
     if (continuity) {
       const double tr = L.trace();
-      rho_[a] *= (1.0 - 0.5 * dt * tr) / (1.0 + 0.5 * dt * tr);
+      rho *= (1.0 - 0.5 * dt * tr) / (1.0 + 0.5 * dt * tr);
     } else if (det > 0.0) {
-      rho_[a] = rho0_ / det;
+      rho = rho0_ / det;
     }
+    rho_next_[a] = rho;
     // theta_[a] is polar_angle(F_[a]) (cached: one atan2 per particle and step).
     const double theta0 = theta_[a], theta1 = polar_angle(F_new_[a]);
     theta_[a] = theta1;
@@ -615,6 +641,7 @@ bool Simulation::advance(double dt, double t1) {
     const models::StepResult r = models::objective_advance(*model_, kind, bstate_, embed(Lh, 0.0),
                                                            embed(Fh_n, 1.0), embed(Fh_1, 1.0), dt);
     if (r.status != models::Status::ok) {
+      for (int a = 0; a < n_op_; ++a) rho_[a] = rho_next_[a];
       time_ = t1;
       gamma_ = gamma1;
       ++steps_;
@@ -629,20 +656,27 @@ bool Simulation::advance(double dt, double t1) {
     }
   }
   std::swap(F_, F_new_);
-#pragma omp parallel for if (parallel_) schedule(static)
-  for (int p = 0; p < n_total_; ++p) refresh_momentum_stress(p);
-  update_wave_speeds();
   time_ = t1;
   gamma_ = gamma1;
   ++steps_;
   dt_prev_ = dt;
+  // The new densities, the momentum stress, the wave speeds and the largest signal speed
+  // (for the next dt), and 9. the finiteness checks, in one pass.
+  double smax = 0.0;  // max of finite values >= 0: exact for any thread count
+#pragma omp parallel for if (parallel_) schedule(static) reduction(max : smax)
+  for (int p = 0; p < n_total_; ++p) {
+    if (p < n_op_) rho_[p] = rho_next_[p];
+    refresh_momentum_stress(p);
+    c_[p] = model_->wave_speed(state_[p], rho_[p]);
+    smax = std::max(smax, finite_or_zero(c_[p] + std::hypot(vx_[p], vy_[p])));
+    if (p < n_free_ && status_[p] == kOk &&
+        !(std::isfinite(x_[p] + y_[p] + vx_[p] + vy_[p]) && state_[p].stress.allFinite()))
+      status_[p] = kNonFinite;
+  }
+  signal_speed_max_ = smax;
+  signal_speed_valid_ = true;
 
   // 9. checks, first failing particle by index (deterministic).
-#pragma omp parallel for if (parallel_) schedule(static)
-  for (int a = 0; a < n_free_; ++a)
-    if (status_[a] == kOk &&
-        !(std::isfinite(x_[a] + y_[a] + vx_[a] + vy_[a]) && state_[a].stress.allFinite()))
-      status_[a] = kNonFinite;
   for (int a = 0; a < n_op_; ++a) {
     switch (status_[a]) {
       case kOk:

@@ -152,6 +152,12 @@ class Simulation {
   void compact_neighbor_table();
   void map_reference_gradients();
   void compute_F(std::vector<Mat2>& F);
+  /// F at particle p from its table row (Eq. (11) or the gradient form); false if singular.
+  bool deformation_gradient(int p, Mat2& F) const;
+  /// Reference configuration: particle p's row G = F^-T G0.
+  void map_reference_row(int p, const Mat2& F);
+  /// The acceleration of free particle p from the current stresses (compute_accelerations).
+  Vec2 acceleration(int p) const;
   void fail(int particle, const std::string& reason);
   /// The kinetic-energy sums of diagnostics() (the per-step runaway check).
   struct Energies {
@@ -172,6 +178,10 @@ class Simulation {
 
   std::vector<int> li_, lj_;
   std::vector<double> X_, Y_, x_, y_, vx_, vy_, ax_, ay_, rho_, c_;
+  std::vector<double> rho_next_;  ///< densities of the step being computed (scratch)
+  /// max_p (c_p + |v_p|) over the finite values, valid unless a velocity or c changed since.
+  mutable double signal_speed_max_ = 0.0;
+  mutable bool signal_speed_valid_ = false;
   /// In-plane stress in the momentum equation: material stress + 2 eta D (compact copy).
   std::vector<double> sxx_, syy_, sxy_;
   void refresh_momentum_stress(int p);

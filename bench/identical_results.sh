@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Checks that two `particles` executables give byte-identical results: every run file in
+# data/particles/ (10 x 10, serial) and 60 x 60 variants of them (3600 free particles, so
+# the OpenMP loops are active) with 1 and 2 threads. Used to show that a speed-up keeps
+# every result (docs/performance.md).
+#
+#   bench/identical_results.sh OLD_PARTICLES NEW_PARTICLES [WORK_DIR]
+#
+# Compares history.csv, every snapshot (.vtp) and meta.json's status, reason, gamma reached
+# and step count. Exit 0 when everything is identical, 1 otherwise.
+set -euo pipefail
+old=$(realpath "$1")
+new=$(realpath "$2")
+work=${3:-$(mktemp -d)}
+src=$(cd "$(dirname "$0")/.." && pwd)
+mkdir -p "$work/runs"
+python3 - "$src" "$work/runs" <<'PY'
+import json, pathlib, sys
+src, out = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+for f in sorted((src / "data/particles").glob("*.json")):
+    j = json.loads(f.read_text())
+    j["material"] = str((f.parent / j["material"]).resolve())
+    (out / f.name).write_text(json.dumps(j))
+    # 60 x 60 variant, shorter, with 1 and 2 threads
+    for t in (1, 2):
+        k = json.loads(json.dumps(j))
+        k["specimen"].update({"nx": 60, "ny": 60, "width": 6.0, "height": 6.0})
+        k["loading"]["gamma"] = min(k["loading"]["gamma"], 0.02)
+        k["output"] = {"every_gamma": 0.005, "snapshots": [k["loading"]["gamma"]]}
+        k.setdefault("options", {})["threads"] = t
+        (out / f"{f.stem}_60_t{t}.json").write_text(json.dumps(k))
+PY
+fail=0
+for run in "$work"/runs/*.json; do
+  name=$(basename "$run" .json)
+  for exe in old new; do
+    bin=$old; [ $exe = new ] && bin=$new
+    rm -rf "$work/$exe/$name"
+    "$bin" "$run" -o "$work/$exe/$name" -q || true
+  done
+  same=1
+  for f in "$work/old/$name"/history.csv "$work/old/$name"/*.vtp; do
+    [ -e "$f" ] || continue
+    cmp -s "$f" "$work/new/$name/$(basename "$f")" || { same=0; echo "DIFFERENT: $name/$(basename "$f")"; }
+  done
+  python3 - "$work/old/$name/meta.json" "$work/new/$name/meta.json" <<'PY' || same=0
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+keys = ("status", "reason", "gamma_reached", "steps")
+pick = lambda m: {k: m.get(k, m.get("result", {}).get(k)) for k in keys}
+if pick(a) != pick(b):
+    print("DIFFERENT meta:", sys.argv[1], pick(a), pick(b))
+    sys.exit(1)
+PY
+  if [ $same = 1 ]; then echo "identical: $name"; else fail=1; fi
+done
+exit $fail
