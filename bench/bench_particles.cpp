@@ -128,9 +128,9 @@ struct Timed {
 };
 
 /// Runs `steps` steps of dt = stable_dt() from the start, repeated on fresh simulations until
-/// the timed total reaches min_s and at least min_reps runs were made (construction not
-/// timed). The time is the best repetition's.
-Timed time_steps(const particles::RunConfig& cfg, int steps, double min_s, int min_reps) {
+/// the timed total reaches min_s (construction not timed). The time is the best
+/// repetition's; the memory is measured on the first.
+Timed time_steps(const particles::RunConfig& cfg, int steps, double min_s) {
   Timed t;
   double total = 0.0, best = 1e300;
   int reps = 0;
@@ -152,72 +152,123 @@ Timed time_steps(const particles::RunConfig& cfg, int steps, double min_s, int m
     best = std::min(best, sec);
     total += sec;
     ++reps;
-  } while (t.ok && (total < min_s || reps < min_reps) && reps < 50);
+  } while (t.ok && total < min_s && reps < 50);
   t.steps = steps;
   t.seconds = best;
   return t;
 }
 
+/// One (size, thread count) configuration of a case: the best time over its rounds.
+struct Slot {
+  long size = 0;
+  int threads = 1;
+  int rounds = 1;
+  particles::RunConfig cfg;
+  long n_free = 0, steps = 0;
+  double seconds = 1e300, pair = 1e300, bytes = 0.0;
+  bool ok = true;
+  std::string reason, model;
+};
+
+const Slot* find_slot(const std::vector<Slot>& slots, long size, int threads) {
+  for (const Slot& s : slots)
+    if (s.size == size && s.threads == threads && s.steps > 0) return &s;
+  return nullptr;
+}
+
 }  // namespace
 
 void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o) {
-  for (long n : o.sizes) {
-    const int nx = side_for(n);
-    for (int threads : o.threads) {
-      set_threads(threads);
-      bool pair_row = false;
-      for (const Setting& setting : kSettings) {
-        for (const MaterialCase& mat : kMaterials) {
-          if (!o.sys && &mat != &kMaterials[0]) continue;
-          for (const char* method : {"sph", "ssph"}) {
-            std::string case_name = std::string(mat.name) + "_" + setting.name;
-            if (o.h_over_dx != 1.2) case_name += "_h" + format_double(o.h_over_dx);
-            if ((case_name + "/" + method).find(o.only) == std::string::npos) continue;
-            const particles::RunConfig cfg = make_config(method, mat, setting, nx, o.h_over_dx);
-            const int steps = n >= 1000000 ? o.steps_large : o.steps;
-            // Best of at least two runs below 1e6 (robust against a short disturbance).
-            Timed t = time_steps(cfg, steps, o.min_seconds, n >= 1000000 ? 1 : 2);
-            const Simulation& s = *t.last;
-            const double per_step = t.seconds / t.steps;
-            const double pair = pair_loop_seconds(s, std::min(0.05, per_step));
-            BenchRow row;
-            row.case_name = case_name;
-            row.method = method;
-            row.model = s.model().name();
-            row.n_particles = s.n_free();
-            row.threads = threads;
-            row.steps = t.steps;
-            row.seconds = t.seconds;
-            row.particle_steps_per_s = s.n_free() * t.steps / t.seconds;
-            row.pair_loop_ratio = per_step / pair;
-            row.bytes_per_particle = t.bytes_per_particle;
-            row.ns_per_call = 1e9 * per_step / s.n_free();
-            rows.push_back(row);
-            std::printf(
-                "  %-26s %-4s %-14s N=%8ld T=%d  %9.3e p-steps/s  %6.1f ns  x%5.1f pair"
-                "  %6.0f B/p%s%s\n",
-                row.case_name.c_str(), method, row.model.c_str(), row.n_particles, threads,
-                row.particle_steps_per_s, row.ns_per_call, row.pair_loop_ratio,
-                row.bytes_per_particle, t.ok ? "" : "  BREAKDOWN: ", t.reason.c_str());
-            std::fflush(stdout);
-            if (!pair_row) {
-              BenchRow p;
-              p.case_name = "pair_loop_kernel_sum";
-              if (o.h_over_dx != 1.2) p.case_name += "_h" + format_double(o.h_over_dx);
-              p.method = "pair_loop";
-              p.model = "none";
-              p.n_particles = s.n_free();
-              p.threads = threads;
-              p.steps = 1;
-              p.seconds = pair;
-              p.particle_steps_per_s = s.n_free() / pair;
-              p.pair_loop_ratio = 1.0;
-              p.ns_per_call = 1e9 * pair / s.n_free();
-              rows.push_back(p);
-              pair_row = true;
-            }
+  std::vector<std::pair<long, int>> pair_rows_done;  // (size, threads) with a pair-loop row
+  for (const Setting& setting : kSettings) {
+    for (const MaterialCase& mat : kMaterials) {
+      if (!o.sys && &mat != &kMaterials[0]) continue;
+      for (const char* method : {"sph", "ssph"}) {
+        std::string case_name = std::string(mat.name) + "_" + setting.name;
+        if (o.h_over_dx != 1.2) case_name += "_h" + format_double(o.h_over_dx);
+        if ((case_name + "/" + method).find(o.only) == std::string::npos) continue;
+        // Every (size, threads) of this case is timed in each round, round after round, so
+        // the ratios between them (speed-up, cost against 1e4) compare measurements made
+        // minutes apart at most, whatever the machine's speed does in between.
+        std::vector<Slot> slots;
+        int max_rounds = 0;
+        for (long n : o.sizes) {
+          for (int threads : o.threads) {
+            Slot sl;
+            sl.size = n;
+            sl.threads = threads;
+            sl.rounds = n >= 1000000 ? o.rounds_large : o.rounds;
+            sl.cfg = make_config(method, mat, setting, side_for(n), o.h_over_dx);
+            max_rounds = std::max(max_rounds, sl.rounds);
+            slots.push_back(std::move(sl));
           }
         }
+        for (int round = 0; round < max_rounds; ++round) {
+          for (Slot& sl : slots) {
+            if (round >= sl.rounds || !sl.ok) continue;
+            set_threads(sl.threads);
+            const int steps = sl.size >= 1000000 ? o.steps_large : o.steps;
+            Timed t = time_steps(sl.cfg, steps, o.min_seconds / sl.rounds);
+            const Simulation& s = *t.last;
+            const double per_step = t.seconds / t.steps;
+            if (round == 0) {
+              sl.bytes = t.bytes_per_particle;
+              sl.n_free = s.n_free();
+              sl.model = s.model().name();
+              sl.steps = t.steps;
+            }
+            sl.seconds = std::min(sl.seconds, t.seconds);
+            sl.pair = std::min(sl.pair, pair_loop_seconds(s, std::min(0.05, per_step)));
+            sl.ok = t.ok;
+            sl.reason = t.reason;
+          }
+        }
+        for (const Slot& sl : slots) {
+          const double per_step = sl.seconds / sl.steps;
+          BenchRow row;
+          row.case_name = case_name;
+          row.method = method;
+          row.model = sl.model;
+          row.n_particles = sl.n_free;
+          row.threads = sl.threads;
+          row.steps = sl.steps;
+          row.seconds = sl.seconds;
+          row.particle_steps_per_s = sl.n_free * sl.steps / sl.seconds;
+          row.pair_loop_ratio = per_step / sl.pair;
+          row.bytes_per_particle = sl.bytes;
+          row.ns_per_call = 1e9 * per_step / sl.n_free;
+          if (const Slot* one = find_slot(slots, sl.size, 1))
+            row.speedup = one->seconds / one->steps / per_step;
+          if (const Slot* ref = find_slot(slots, 10000, sl.threads))
+            row.cost_vs_1e4 = row.ns_per_call / (1e9 * ref->seconds / ref->steps / ref->n_free);
+          rows.push_back(row);
+          std::printf(
+              "  %-26s %-4s %-14s N=%8ld T=%d  %9.3e p-steps/s  %6.1f ns  x%5.1f pair"
+              "  %6.0f B/p  speed-up %5.2f  cost/1e4 %5.2f%s%s\n",
+              row.case_name.c_str(), method, row.model.c_str(), row.n_particles, sl.threads,
+              row.particle_steps_per_s, row.ns_per_call, row.pair_loop_ratio,
+              row.bytes_per_particle, row.speedup, row.cost_vs_1e4,
+              sl.ok ? "" : "  BREAKDOWN: ", sl.reason.c_str());
+          const std::pair<long, int> key(sl.size, sl.threads);
+          if (std::find(pair_rows_done.begin(), pair_rows_done.end(), key) ==
+              pair_rows_done.end()) {
+            BenchRow p;
+            p.case_name = "pair_loop_kernel_sum";
+            if (o.h_over_dx != 1.2) p.case_name += "_h" + format_double(o.h_over_dx);
+            p.method = "pair_loop";
+            p.model = "none";
+            p.n_particles = sl.n_free;
+            p.threads = sl.threads;
+            p.steps = 1;
+            p.seconds = sl.pair;
+            p.particle_steps_per_s = sl.n_free / sl.pair;
+            p.pair_loop_ratio = 1.0;
+            p.ns_per_call = 1e9 * sl.pair / sl.n_free;
+            rows.push_back(p);
+            pair_rows_done.push_back(key);
+          }
+        }
+        std::fflush(stdout);
       }
     }
   }

@@ -1,5 +1,7 @@
 #pragma once
-/// One row of bench.csv (columns of the performance issue, then ns_per_call).
+/// One row of bench.csv (columns of the performance issue, then ns_per_call, speedup and
+/// cost_vs_1e4).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,12 @@ struct BenchRow {
   double pair_loop_ratio = 0.0;  ///< step cost / bare pair-loop cost (0 when not measured)
   double bytes_per_particle = 0.0;
   double ns_per_call = 0.0;
+  /// Particle rows: throughput / the 1-thread throughput of the same case, method and size,
+  /// measured in the same rounds (NaN when not measured).
+  double speedup = std::numeric_limits<double>::quiet_NaN();
+  /// Particle rows: ns per particle-step / that of the same case, method and thread count
+  /// at 1e4 particles, measured in the same rounds (NaN when not measured).
+  double cost_vs_1e4 = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// CSV text of the rows with one header row.
@@ -29,7 +37,9 @@ struct ParticleBenchOptions {
   double h_over_dx = 1.2;
   int steps = 20;            ///< steps per run from the start (N < 1e6)
   int steps_large = 5;       ///< steps per run at N >= 1e6
-  double min_seconds = 0.3;  ///< runs are repeated (fresh simulations) up to this total
+  int rounds = 3;            ///< rounds over all (size, threads) of a case (N < 1e6)
+  int rounds_large = 2;      ///< rounds at N >= 1e6
+  double min_seconds = 0.3;  ///< per (size, threads): fresh runs repeated up to this total
   std::string only;          ///< run only cases whose "case/method" contains this text
   bool sys = true;           ///< also the SYS Cam-clay case 1 material (else elastic only)
 };

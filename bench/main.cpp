@@ -1,9 +1,11 @@
-// bench [-o DIR] [--quick]: throughput benchmarks, written to DIR/bench.csv (default out/bench).
+// bench [-o DIR] [--quick]: throughput benchmarks, written to DIR/bench.csv (default out/bench),
+// and the performance targets checked on them, DIR/targets.txt.
 // Extra selection flags (for reproducing single rows; docs/performance.md):
 //   --particles-only, --sizes N,N,..., --threads T,T,..., --h H, --elastic-only, --steps S,
-//   --only CASE/METHOD
+//   --rounds R, --only CASE/METHOD
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "bench/bench_row.hpp"
+#include "bench/targets.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
 
@@ -19,11 +22,15 @@ namespace {
 
 const char* kUsage =
     "usage: bench [-o DIR] [--quick] [--particles-only] [--sizes N,..] [--threads T,..]\n"
-    "             [--h H] [--elastic-only] [--steps S] [--only CASE/METHOD]\n"
+    "             [--h H] [--elastic-only] [--steps S] [--rounds R]\n"
+    "             [--only CASE/METHOD]\n"
     "Runs the model-library, element-test and particle benchmarks and writes DIR/bench.csv\n"
-    "(default out/bench). --quick runs a subset in under a minute. The other flags select\n"
-    "particle rows only (sizes in free particles, thread counts, h/dx, steps per run, cases\n"
-    "whose \"case/method\" contains the text, e.g. shear_elastic_paper/sph).";
+    "(default out/bench) and DIR/targets.txt (the performance targets, met or not).\n"
+    "--quick runs a subset in under a minute. The other flags select particle rows only\n"
+    "(sizes in free particles, thread counts, h/dx, steps per run, cases\n"
+    "whose \"case/method\" contains the text, e.g. shear_elastic_paper/sph). Each case times\n"
+    "all its (size, threads) configurations once per round, R rounds (default 3, 2 at 1e6),\n"
+    "and keeps the best of each, so speed-ups and size ratios come from the same minutes.";
 
 template <class T>
 std::vector<T> parse_list(const std::string& s) {
@@ -61,6 +68,8 @@ int main(int argc, char** argv) {
     } else if (a == "--steps" && has_value) {
       po.steps = po.steps_large = std::atoi(argv[++i]);
       custom = true;
+    } else if (a == "--rounds" && has_value) {
+      po.rounds = po.rounds_large = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--only" && has_value) {
       po.only = argv[++i];
       custom = true;
@@ -105,8 +114,13 @@ int main(int argc, char** argv) {
     geo::atomic_write(dir + "/bench.csv", geo::bench::bench_csv(rows));
     struct rusage ru {};
     getrusage(RUSAGE_SELF, &ru);
-    std::printf("peak resident memory %.0f MB\nwrote %s/bench.csv\n", ru.ru_maxrss / 1024.0,
-                dir.c_str());
+    char peak[96];
+    std::snprintf(peak, sizeof peak, "peak resident memory of this bench process: %.0f MB\n",
+                  ru.ru_maxrss / 1024.0);
+    const std::string summary = geo::bench::target_summary(rows) + peak;
+    geo::atomic_write(dir + "/targets.txt", summary);
+    std::printf("targets (also in %s/targets.txt):\n%swrote %s/bench.csv\n", dir.c_str(),
+                summary.c_str(), dir.c_str());
   } catch (const geo::IoError& e) {
     std::fprintf(stderr, "bench: %s\n", e.what());
     return 3;
