@@ -3,9 +3,9 @@
 // Exit codes: 0 done, 1 invalid input, 2 the integration broke down (outputs kept), 3 I/O.
 #include <iostream>
 
-#include "common/cli.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/run_main.hpp"
 #include "elementtest/case_file.hpp"
 #include "elementtest/driver.hpp"
 #include "elementtest/run_output.hpp"
@@ -36,45 +36,20 @@ const char* kUsage =
     "\n"
     "Exit codes: 0 done, 1 invalid input, 2 integration failed, 3 I/O error.\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  geo::CommandLine cl;
-  try {
-    cl = geo::parse_command_line(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "elementtest: " << e.what() << "\n\n" << kUsage;
-    return geo::kExitInput;
-  }
-  if (cl.help) {
-    std::cout << kUsage << "\nModels:\n" << geo::models::models_help();
-    return geo::kExitOk;
-  }
+/// Reads the case, runs it and writes its outputs (exit codes of docs/interface.md).
+int run(const geo::CommandLine& cl) {
   geo::elementtest::Case c;
   try {
     c = geo::elementtest::read_case(cl.input);
-  } catch (const geo::InputError& e) {
-    std::cerr << "elementtest: " << e.what() << "\n";
-    return geo::kExitInput;
   } catch (const geo::IoError& e) {
-    std::cerr << "elementtest: " << e.what() << "\n";
-    return geo::kExitInput;
+    // An unreadable case file is invalid input (exit 1), not an output I/O error (exit 3).
+    throw geo::InputError("", "", e.what());
   }
-  try {
-    geo::prepare_output_dir(cl.output_dir, cl.overwrite);
-  } catch (const geo::IoError& e) {
-    std::cerr << "elementtest: " << e.what() << "\n";
-    return geo::kExitIo;
-  }
+  geo::prepare_output_dir(cl.output_dir, cl.overwrite);
   for (const auto& w : c.material.warnings) std::cerr << "elementtest: warning: " << w << "\n";
   const geo::elementtest::RunResult r =
       geo::elementtest::run_case(c, cl.quiet ? nullptr : &std::cout);
-  try {
-    geo::elementtest::write_outputs(c, r, cl.output_dir);
-  } catch (const geo::IoError& e) {
-    std::cerr << "elementtest: " << e.what() << "\n";
-    return geo::kExitIo;
-  }
+  geo::elementtest::write_outputs(c, r, cl.output_dir);
   if (!r.completed()) {
     std::cerr << "elementtest: " << c.file << ": stage " << r.failure->stage
               << " failed: " << r.failure->message << " (rows kept, see " << cl.output_dir
@@ -85,4 +60,17 @@ int main(int argc, char** argv) {
     std::cout << "elementtest: " << r.table.rows() << " rows in " << cl.output_dir
               << "/response.csv, " << geo::elementtest::format_ms(r.wall_s) << "\n";
   return geo::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  geo::MainSpec spec;
+  spec.program = "elementtest";
+  spec.usage = kUsage;
+  spec.help_extra = [] { return "\nModels:\n" + geo::models::models_help(); };
+  spec.usage_separator = "\n\n";
+  spec.input_error_names_input = false;  // the case reader names the file itself
+  spec.internal_error_exit = std::nullopt;
+  return geo::run_main(argc, argv, spec, run);
 }

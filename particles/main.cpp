@@ -1,12 +1,10 @@
 /// particles RUN.json [-o DIR] [--overwrite] [-q]: one SPH or SSPH simple-shear simulation
 /// (docs/interface.md). Exit codes: 0 completed, 1 invalid input, 2 breakdown, 3 I/O error.
 #include <cstdio>
-#include <exception>
 #include <string>
 
-#include "common/cli.hpp"
-#include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/run_main.hpp"
 #include "models/registry.hpp"
 #include "particles/runner.hpp"
 
@@ -52,36 +50,23 @@ options (defaults = the paper's formulation):
 
 )";
 
+/// Reads the run file, runs the simulation and writes its outputs; returns the exit code.
+int run(const geo::CommandLine& cl) {
+  const geo::particles::RunConfig cfg = geo::particles::read_run_config(cl.input);
+  for (const auto& w : cfg.material.warnings)
+    if (!cl.quiet) std::fprintf(stderr, "particles: warning: %s\n", w.c_str());
+  geo::prepare_output_dir(cl.output_dir, cl.overwrite);
+  const geo::particles::RunSummary r = geo::particles::run_particles(cfg, cl.output_dir, cl.quiet);
+  return r.exit_code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  geo::CommandLine cl;
-  try {
-    cl = geo::parse_command_line(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "particles: %s\n%s", e.what(), kUsage);
-    return geo::kExitInput;
-  }
-  if (cl.help) {
-    std::printf("%s%s", kUsage, geo::models::models_help().c_str());
-    return geo::kExitOk;
-  }
-  try {
-    const geo::particles::RunConfig cfg = geo::particles::read_run_config(cl.input);
-    for (const auto& w : cfg.material.warnings)
-      if (!cl.quiet) std::fprintf(stderr, "particles: warning: %s\n", w.c_str());
-    geo::prepare_output_dir(cl.output_dir, cl.overwrite);
-    const geo::particles::RunSummary r =
-        geo::particles::run_particles(cfg, cl.output_dir, cl.quiet);
-    return r.exit_code;
-  } catch (const geo::InputError& e) {
-    std::fprintf(stderr, "particles: %s\n", e.with_file(cl.input).what());
-    return geo::kExitInput;
-  } catch (const geo::IoError& e) {
-    std::fprintf(stderr, "particles: %s\n", e.what());
-    return geo::kExitIo;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "particles: internal error: %s\n", e.what());
-    return geo::kExitBreakdown;
-  }
+  geo::MainSpec spec;
+  spec.program = "particles";
+  spec.usage = kUsage;
+  spec.help_extra = geo::models::models_help;
+  spec.internal_error_exit = geo::kExitBreakdown;
+  return geo::run_main(argc, argv, spec, run);
 }

@@ -9,9 +9,8 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "common/cli.hpp"
-#include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/run_main.hpp"
 #include "report/report_writer.hpp"
 
 namespace fs = std::filesystem;
@@ -74,103 +73,88 @@ ExtraOptions take_extra_options(std::vector<char*>& args) {
   return x;
 }
 
+/// Runs the report file's runs and writes the report; returns the exit code.
+int make_report(const CommandLine& cl, const ExtraOptions& extra) {
+  const Log log(cl.quiet);
+  const ReportSpec spec = read_report_spec(cl.input);
+  validate_references(spec);
+  prepare_output_dir(cl.output_dir, cl.overwrite);
+
+  RunOptions ro;
+  ro.bin_dir = extra.bin_dir;
+  if (ro.bin_dir.empty())
+    if (const char* e = std::getenv("GEO_BIN_DIR"); e && *e) ro.bin_dir = e;
+  if (ro.bin_dir.empty()) ro.bin_dir = executable_dir();
+  ro.jobs = extra.jobs > 0 ? extra.jobs : spec.jobs;
+  ro.force = extra.rerun;
+  log.line("report " + spec.file + " -> " + cl.output_dir + ": " +
+           std::to_string(spec.runs.size()) + " runs, " + std::to_string(spec.comparisons.size()) +
+           " comparisons, " + std::to_string(ro.jobs) + " at a time");
+  RunManager manager(spec, cl.output_dir, ro, log);
+  const auto outcomes = manager.execute();
+
+  log.line("computing metrics");
+  const Analysis analysis = analyse(spec, outcomes);
+
+  // F11 snapshots: every gamma any figure or the claims ask for, per run.
+  std::map<std::string, std::vector<double>> f11_requests;
+  auto request = [&](const std::string& run, const std::vector<double>& gammas) {
+    auto& v = f11_requests[run];
+    for (double g : gammas)
+      if (std::find(v.begin(), v.end(), g) == v.end()) v.push_back(g);
+  };
+  for (const auto& f : spec.figures)
+    if (f.kind == "f11_maps")
+      for (const auto& r : f.params["runs"])
+        request(r.get<std::string>(), f.params["gammas"].get<std::vector<double>>());
+  if (spec.claims.present) {
+    request(spec.claims.elastic_sph, spec.claims.f11_gammas);
+    request(spec.claims.elastic_ssph, spec.claims.f11_gammas);
+  }
+  std::map<std::string, F11Study> f11;
+  for (auto& [run, gammas] : f11_requests) {
+    const RunSpec& rs = spec.run(run);
+    if (rs.program != Program::particles) continue;
+    std::sort(gammas.begin(), gammas.end());
+    f11[run] = study_f11(rs, outcomes.at(run), gammas);
+  }
+
+  FigureInputs fi{&spec, &analysis, &outcomes, &f11, cl.output_dir};
+  const auto figures = make_figures(fi, log);
+
+  ClaimInputs ci;
+  ci.spec = &spec;
+  ci.analysis = &analysis;
+  ci.outcomes = &outcomes;
+  ci.f11 = f11;
+  const auto claims = judge_claims(ci);
+
+  ReportContent rc{&spec,    &analysis, &outcomes,         &f11,
+                   &figures, &claims,   elapsed_seconds(), ro.bin_dir};
+  const std::string md_path = (fs::path(cl.output_dir) / "report.md").string();
+  atomic_write((fs::path(cl.output_dir) / "metrics.csv").string(), metrics_csv(rc));
+  atomic_write(md_path, report_markdown(rc));
+
+  std::size_t written = 0;
+  for (const auto& f : figures) written += f.written;
+  log.line("wrote " + md_path + ", metrics.csv and " + std::to_string(written) + " of " +
+           std::to_string(figures.size()) + " figures in " + fixed(elapsed_seconds(), 1) + " s");
+  std::printf("Report: %s\n", md_path.c_str());
+  for (const auto& c : claims)
+    std::printf("Claim %d: %s - %s\n", c.number, to_string(c.verdict).c_str(), c.summary.c_str());
+  std::fflush(stdout);
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   elapsed_seconds();
-  CommandLine cl;
   ExtraOptions extra;
-  try {
-    std::vector<char*> args(argv, argv + argc);
-    extra = take_extra_options(args);
-    cl = parse_command_line(static_cast<int>(args.size()), args.data());
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "report: %s\n%s", e.what(), kUsage);
-    return kExitInput;
-  }
-  if (cl.help) {
-    std::fputs(kUsage, stdout);
-    return kExitOk;
-  }
-  const Log log(cl.quiet);
-  try {
-    const ReportSpec spec = read_report_spec(cl.input);
-    validate_references(spec);
-    prepare_output_dir(cl.output_dir, cl.overwrite);
-
-    RunOptions ro;
-    ro.bin_dir = extra.bin_dir;
-    if (ro.bin_dir.empty())
-      if (const char* e = std::getenv("GEO_BIN_DIR"); e && *e) ro.bin_dir = e;
-    if (ro.bin_dir.empty()) ro.bin_dir = executable_dir();
-    ro.jobs = extra.jobs > 0 ? extra.jobs : spec.jobs;
-    ro.force = extra.rerun;
-    log.line("report " + spec.file + " -> " + cl.output_dir + ": " +
-             std::to_string(spec.runs.size()) + " runs, " +
-             std::to_string(spec.comparisons.size()) + " comparisons, " + std::to_string(ro.jobs) +
-             " at a time");
-    RunManager manager(spec, cl.output_dir, ro, log);
-    const auto outcomes = manager.execute();
-
-    log.line("computing metrics");
-    const Analysis analysis = analyse(spec, outcomes);
-
-    // F11 snapshots: every gamma any figure or the claims ask for, per run.
-    std::map<std::string, std::vector<double>> f11_requests;
-    auto request = [&](const std::string& run, const std::vector<double>& gammas) {
-      auto& v = f11_requests[run];
-      for (double g : gammas)
-        if (std::find(v.begin(), v.end(), g) == v.end()) v.push_back(g);
-    };
-    for (const auto& f : spec.figures)
-      if (f.kind == "f11_maps")
-        for (const auto& r : f.params["runs"])
-          request(r.get<std::string>(), f.params["gammas"].get<std::vector<double>>());
-    if (spec.claims.present) {
-      request(spec.claims.elastic_sph, spec.claims.f11_gammas);
-      request(spec.claims.elastic_ssph, spec.claims.f11_gammas);
-    }
-    std::map<std::string, F11Study> f11;
-    for (auto& [run, gammas] : f11_requests) {
-      const RunSpec& rs = spec.run(run);
-      if (rs.program != Program::particles) continue;
-      std::sort(gammas.begin(), gammas.end());
-      f11[run] = study_f11(rs, outcomes.at(run), gammas);
-    }
-
-    FigureInputs fi{&spec, &analysis, &outcomes, &f11, cl.output_dir};
-    const auto figures = make_figures(fi, log);
-
-    ClaimInputs ci;
-    ci.spec = &spec;
-    ci.analysis = &analysis;
-    ci.outcomes = &outcomes;
-    ci.f11 = f11;
-    const auto claims = judge_claims(ci);
-
-    ReportContent rc{&spec,    &analysis, &outcomes,         &f11,
-                     &figures, &claims,   elapsed_seconds(), ro.bin_dir};
-    const std::string md_path = (fs::path(cl.output_dir) / "report.md").string();
-    atomic_write((fs::path(cl.output_dir) / "metrics.csv").string(), metrics_csv(rc));
-    atomic_write(md_path, report_markdown(rc));
-
-    std::size_t written = 0;
-    for (const auto& f : figures) written += f.written;
-    log.line("wrote " + md_path + ", metrics.csv and " + std::to_string(written) + " of " +
-             std::to_string(figures.size()) + " figures in " + fixed(elapsed_seconds(), 1) + " s");
-    std::printf("Report: %s\n", md_path.c_str());
-    for (const auto& c : claims)
-      std::printf("Claim %d: %s - %s\n", c.number, to_string(c.verdict).c_str(), c.summary.c_str());
-    std::fflush(stdout);
-    return kExitOk;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "report: %s\n", e.with_file(cl.input).what());
-    return kExitInput;
-  } catch (const IoError& e) {
-    std::fprintf(stderr, "report: %s\n", e.what());
-    return kExitIo;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "report: internal error: %s\n", e.what());
-    return kExitIo;
-  }
+  MainSpec spec;
+  spec.program = "report";
+  spec.usage = kUsage;
+  spec.internal_error_exit = kExitIo;
+  spec.take_options = [&](std::vector<char*>& args) { extra = take_extra_options(args); };
+  return run_main(argc, argv, spec, [&](const CommandLine& cl) { return make_report(cl, extra); });
 }
