@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace geo::report {
 
@@ -73,11 +74,39 @@ void contrast_lines(const ClaimInputs& in, const std::string& comparison,
   }
 }
 
+/// A claim not yet judged (Verdict::not_tested): its number and the paper's statement.
+ClaimResult new_claim(int number, const std::string& claim) {
+  ClaimResult r;
+  r.number = number;
+  r.claim = claim;
+  return r;
+}
+
+/// max |F11 - 1| over the free particles (history.csv F11_min, F11_max) for gamma <= gmax.
+struct F11Deviation {
+  double dev = 0.0;    ///< infinite once a row is not finite
+  double gamma = NAN;  ///< last gamma included (NaN when no row is)
+};
+
+/// The deviation of run `o`; none when the run has no history with F11_min and F11_max.
+std::optional<F11Deviation> f11_deviation(const RunOutcome* o, double gmax) {
+  if (!o || !o->available || !o->table.has("F11_min") || !o->table.has("F11_max")) return {};
+  const auto& g = o->table.column("gamma");
+  const auto& lo = o->table.column("F11_min");
+  const auto& hi = o->table.column("F11_max");
+  F11Deviation d;
+  for (std::size_t i = 0; i < g.size() && g[i] <= gmax + 1e-9; ++i) {
+    const double dev = std::max(std::fabs(lo[i] - 1.0), std::fabs(hi[i] - 1.0));
+    d.dev = std::isfinite(dev) ? std::max(d.dev, dev) : INFINITY;
+    d.gamma = g[i];
+  }
+  return d;
+}
+
 ClaimResult claim1(const ClaimInputs& in) {
   const ClaimsSpec& c = in.spec->claims;
-  ClaimResult r;
-  r.number = 1;
-  r.claim = "SPH departs markedly from the theory beyond about 100 % shear strain and breaks down.";
+  ClaimResult r = new_claim(
+      1, "SPH departs markedly from the theory beyond about 100 % shear strain and breaks down.");
   const ComparisonResult* comp = in.analysis->find(c.elastic_comparison);
   const RunMetrics* rm = comp ? comp->find(c.elastic_sph) : nullptr;
   const QuantityMetrics* tau = rm ? rm->find("sig_xy") : nullptr;
@@ -107,9 +136,7 @@ ClaimResult claim1(const ClaimInputs& in) {
 
 ClaimResult claim2(const ClaimInputs& in) {
   const ClaimsSpec& c = in.spec->claims;
-  ClaimResult r;
-  r.number = 2;
-  r.claim = "SSPH agrees with the theory up to about 250 % shear strain.";
+  ClaimResult r = new_claim(2, "SSPH agrees with the theory up to about 250 % shear strain.");
   const RunOutcome* o = outcome(in, c.elastic_ssph);
   const LimitError* e = error_at(*in.analysis, c.elastic_comparison, c.elastic_ssph, "sig_xy", 2.5);
   if (!e) e = overall_error(*in.analysis, c.elastic_comparison, c.elastic_ssph, "sig_xy");
@@ -133,9 +160,8 @@ ClaimResult claim2(const ClaimInputs& in) {
 
 ClaimResult claim3(const ClaimInputs& in) {
   const ClaimsSpec& c = in.spec->claims;
-  ClaimResult r;
-  r.number = 3;
-  r.claim = "F11 stays near 1 with SSPH; SPH's error starts at the boundary and spreads inwards.";
+  ClaimResult r = new_claim(
+      3, "F11 stays near 1 with SSPH; SPH's error starts at the boundary and spreads inwards.");
   const auto pit = in.f11.find(c.elastic_sph);
   if (pit == in.f11.end()) {
     r.summary = "F11 data missing";
@@ -145,19 +171,8 @@ ClaimResult claim3(const ClaimInputs& in) {
   const double gmax =
       c.f11_gammas.empty() ? 2.0 : *std::max_element(c.f11_gammas.begin(), c.f11_gammas.end());
   // (a) SSPH: max |F11 - 1| over the free particles (history.csv F11_min, F11_max), gamma <= gmax.
-  double ssph_dev = NAN, ssph_gamma = NAN;
-  if (const RunOutcome* o = outcome(in, c.elastic_ssph);
-      o && o->available && o->table.has("F11_min") && o->table.has("F11_max")) {
-    const auto& g = o->table.column("gamma");
-    const auto& lo = o->table.column("F11_min");
-    const auto& hi = o->table.column("F11_max");
-    ssph_dev = 0.0;
-    for (std::size_t i = 0; i < g.size() && g[i] <= gmax + 1e-9; ++i) {
-      const double dev = std::max(std::fabs(lo[i] - 1.0), std::fabs(hi[i] - 1.0));
-      ssph_dev = std::isfinite(dev) ? std::max(ssph_dev, dev) : INFINITY;
-      ssph_gamma = g[i];
-    }
-  }
+  const auto ssph = f11_deviation(outcome(in, c.elastic_ssph), gmax);
+  const double ssph_dev = ssph ? ssph->dev : NAN, ssph_gamma = ssph ? ssph->gamma : NAN;
   const bool ssph_covers = ssph_gamma >= gmax - 1e-6 * std::max(1.0, gmax);
   const bool ssph_near1 = std::isfinite(ssph_dev) && ssph_dev <= c.f11_tolerance && ssph_covers;
   r.evidence.push_back("'Near 1' = max |F11 - 1| over all free particles <= " +
@@ -218,18 +233,11 @@ ClaimResult claim3(const ClaimInputs& in) {
   for (const auto& s : sp.snapshots)
     if (!s.found) r.evidence.push_back("SPH: " + s.note);
   for (const auto& run : c.elastic_contrast) {
-    const RunOutcome* o = outcome(in, run);
-    if (!o || !o->available || !o->table.has("F11_min") || !o->table.has("F11_max")) continue;
-    const auto& g = o->table.column("gamma");
-    double dev = 0.0, reached = NAN;
-    for (std::size_t i = 0; i < g.size() && g[i] <= gmax + 1e-9; ++i) {
-      const double d = std::max(std::fabs(o->table.column("F11_min")[i] - 1.0),
-                                std::fabs(o->table.column("F11_max")[i] - 1.0));
-      dev = std::isfinite(d) ? std::max(dev, d) : INFINITY;
-      reached = g[i];
-    }
+    const auto d = f11_deviation(outcome(in, run), gmax);
+    if (!d) continue;
     r.evidence.push_back("For contrast (not part of the verdict), " + in.spec->run(run).label +
-                         ": max |F11 - 1| = " + num(dev, 3) + " up to gamma " + num(reached, 3));
+                         ": max |F11 - 1| = " + num(d->dev, 3) + " up to gamma " +
+                         num(d->gamma, 3));
   }
   r.verdict = combine({ssph_near1, starts_at_boundary, spreads});
   r.summary = "SSPH max|F11-1| = " + num(ssph_dev, 3) + "; SPH error " +
@@ -240,11 +248,10 @@ ClaimResult claim3(const ClaimInputs& in) {
 
 ClaimResult claim4(const ClaimInputs& in) {
   const ClaimsSpec& c = in.spec->claims;
-  ClaimResult r;
-  r.number = 4;
-  r.claim =
+  ClaimResult r = new_claim(
+      4,
       "In the SYS cases both methods track ocr, structure and anisotropy; SPH's q deviates "
-      "(most in cases 2 and 3); SSPH's q matches.";
+      "(most in cases 2 and 3); SSPH's q matches.");
   if (c.sys.empty()) {
     r.summary = "no SYS cases listed";
     return r;
@@ -293,9 +300,7 @@ ClaimResult claim4(const ClaimInputs& in) {
 
 ClaimResult claim5(const ClaimInputs& in) {
   const ClaimsSpec& c = in.spec->claims;
-  ClaimResult r;
-  r.number = 5;
-  r.claim = "SSPH's case 2 broke down (a singular K).";
+  ClaimResult r = new_claim(5, "SSPH's case 2 broke down (a singular K).");
   if (c.breakdown_run.empty()) {
     r.summary = "no breakdown run listed";
     return r;
