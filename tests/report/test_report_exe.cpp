@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "csv_reader.hpp"
 #include "report/figures.hpp"
 #include "test_util.hpp"
 
@@ -47,30 +48,28 @@ struct MetricRow {
   int complete;
 };
 
-/// metrics.csv rows keyed by "run/quantity/limit" (no quoted cells in these tests).
+/// metrics.csv rows keyed by "run/quantity/limit".
 std::map<std::string, MetricRow> read_metrics(const std::string& path) {
   std::map<std::string, MetricRow> rows;
-  std::istringstream in(read_file(path));
-  std::string line;
-  std::getline(in, line);
-  REQUIRE(line.rfind("comparison,run,label,program,method,status,gamma_target,gamma_reached,"
-                     "quantity,gamma_limit,error",
-                     0) == 0);
-  while (std::getline(in, line)) {
-    std::vector<std::string> c;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) c.push_back(cell);
-    REQUIRE(c.size() == 17);
+  const MetricsCsv csv = read_metrics_csv(
+      path,
+      "comparison,run,label,program,method,status,gamma_target,gamma_reached,quantity,"
+      "gamma_limit,error");
+  for (const auto& c : csv.rows)
     rows[c[1] + "/" + c[8] + "/" + c[9]] = {c[5], std::stod(c[10]), std::stod(c[13]),
                                             std::stoi(c[14])};
-  }
   return rows;
 }
 
 std::string report_cmd(const TempDir& t, const std::string& extra = "") {
   return std::string(REPORT_EXE) + " " + (t / "report.json") + " -o " + (t / "out") + " --bin " +
          (t / "bin") + " " + extra;
+}
+
+/// Writes `report` as report.json and runs the report on it (no extra options).
+CommandResult run_report(const TempDir& t, const std::string& report) {
+  write_file(t / "report.json", report);
+  return run_command(report_cmd(t), t.path());
 }
 
 }  // namespace
@@ -167,18 +166,16 @@ TEST_CASE("report exit codes for bad report files", "[report][exe]") {
   make_fake_bin(t);
   write_file(t / "runs/a.json", run_input("ssph", "{}"));
   SECTION("a missing run file: exit 1 naming the file and JSON path") {
-    write_file(t / "report.json",
-               R"({"runs": [{"name": "a", "program": "particles", "file": "runs/missing.json"}]})");
-    const CommandResult r = run_command(report_cmd(t), t.path());
+    const CommandResult r = run_report(
+        t, R"({"runs": [{"name": "a", "program": "particles", "file": "runs/missing.json"}]})");
     CHECK(r.code == 1);
     CHECK_THAT(r.err, Catch::Contains("report.json: /runs/0/file: run file not found"));
     CHECK_THAT(r.err, Catch::Contains("missing.json"));
   }
   SECTION("an unknown reference: exit 1 naming the JSON path") {
-    write_file(t / "report.json",
-               R"({"runs": [{"name": "a", "program": "particles", "file": "runs/a.json"}],
+    const CommandResult r =
+        run_report(t, R"({"runs": [{"name": "a", "program": "particles", "file": "runs/a.json"}],
       "comparisons": [{"name": "c", "reference": {"analytic": "oldroyd"}, "runs": ["a"]}]})");
-    const CommandResult r = run_command(report_cmd(t), t.path());
     CHECK(r.code == 1);
     CHECK_THAT(r.err,
                Catch::Contains(
@@ -186,9 +183,8 @@ TEST_CASE("report exit codes for bad report files", "[report][exe]") {
   }
   SECTION("a run whose executable rejects the input: exit 1 naming the run") {
     write_file(t / "runs/r.json", run_input("ssph", R"({"reject": true})"));
-    write_file(t / "report.json",
-               R"({"runs": [{"name": "r", "program": "particles", "file": "runs/r.json"}]})");
-    const CommandResult r = run_command(report_cmd(t), t.path());
+    const CommandResult r = run_report(
+        t, R"({"runs": [{"name": "r", "program": "particles", "file": "runs/r.json"}]})");
     CHECK(r.code == 1);
     CHECK_THAT(r.err, Catch::Contains("report.json: /runs/0: particles rejected the run's input"));
     CHECK_THAT(r.err, Catch::Contains("rejected on purpose"));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "csv_reader.hpp"
 #include "report/figures.hpp"
 #include "report/table.hpp"
 #include "test_util.hpp"
@@ -20,18 +21,10 @@ struct Row {
 };
 std::map<std::string, Row> metrics(const std::string& path) {
   std::map<std::string, Row> rows;
-  std::istringstream in(read_file(path));
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::vector<std::string> c;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) c.push_back(cell);
-    REQUIRE(c.size() == 17);
+  const MetricsCsv csv = read_metrics_csv(path);
+  for (const auto& c : csv.rows)
     rows[c[0] + "/" + c[1] + "/" + c[8] + "/" + c[9]] = {std::stod(c[10]), std::stod(c[11]),
                                                          std::stod(c[12]), c[5]};
-  }
   return rows;
 }
 }  // namespace

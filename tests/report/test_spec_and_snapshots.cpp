@@ -23,6 +23,15 @@ std::string input_error_of(const std::string& file) {
   }
   return "no error";
 }
+
+/// The InputError of report file r.json with run a (runs/a.json) and these comparisons.
+std::string comparisons_error(const TempDir& t, const std::string& comparisons) {
+  write_file(t / "r.json",
+             R"({"runs": [{"name": "a", "program": "particles", "file": "runs/a.json"}],
+      "comparisons": )" +
+                 comparisons + "}");
+  return input_error_of(t / "r.json");
+}
 }  // namespace
 
 TEST_CASE("report file: runs, overrides and references are read", "[spec]") {
@@ -75,25 +84,18 @@ TEST_CASE("report file errors name the file and the JSON path", "[spec]") {
     CHECK_THAT(msg, Catch::Contains("nope.json"));
   }
   SECTION("unknown analytic rate") {
-    write_file(t / "r.json",
-               R"({"runs": [{"name": "a", "program": "particles", "file": "runs/a.json"}],
-      "comparisons": [{"name": "c", "reference": {"analytic": "green_nagdhi"}, "runs": ["a"]}]})");
-    const std::string msg = input_error_of(t / "r.json");
+    const std::string msg = comparisons_error(
+        t, R"([{"name": "c", "reference": {"analytic": "green_nagdhi"}, "runs": ["a"]}])");
     CHECK_THAT(msg, Catch::Contains("/comparisons/0/reference/analytic"));
     CHECK_THAT(msg, Catch::Contains("did you mean \"green_naghdi\""));
   }
   SECTION("unknown kind of reference") {
-    write_file(t / "r.json",
-               R"({"runs": [{"name": "a", "program": "particles", "file": "runs/a.json"}],
-      "comparisons": [{"name": "c", "reference": {"closed_form": "gn"}, "runs": ["a"]}]})");
-    CHECK_THAT(input_error_of(t / "r.json"),
+    CHECK_THAT(comparisons_error(
+                   t, R"([{"name": "c", "reference": {"closed_form": "gn"}, "runs": ["a"]}])"),
                Catch::Contains("/comparisons/0/reference: unknown reference"));
   }
   SECTION("reference run not defined") {
-    write_file(t / "r.json",
-               R"({"runs": [{"name": "a", "program": "particles", "file": "runs/a.json"}],
-      "comparisons": [{"name": "c", "reference": {"run": "b"}, "runs": ["a"]}]})");
-    CHECK_THAT(input_error_of(t / "r.json"),
+    CHECK_THAT(comparisons_error(t, R"([{"name": "c", "reference": {"run": "b"}, "runs": ["a"]}])"),
                Catch::Contains("/comparisons/0/reference/run: unknown run \"b\""));
   }
   SECTION("unknown key with a hint") {
