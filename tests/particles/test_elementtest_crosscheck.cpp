@@ -77,6 +77,26 @@ bool run_to(Simulation& s, double gamma) {
   return true;
 }
 
+/// Largest |particle - element test| of one quantity over the stations, and the largest
+/// element-test scale (the magnitude of a signed quantity).
+struct MaxError {
+  double error = 0, scale = 0;
+  void add(double particle, double reference, double reference_scale) {
+    error = std::max(error, std::abs(particle - reference));
+    scale = std::max(scale, reference_scale);
+  }
+};
+
+/// Runs `s` to the stations gamma = dg, 2 dg, ... <= g_end (REQUIRE each is reached) and calls
+/// visit(probe stress, element-test row at gamma) at each.
+template <class Visit>
+void at_stations(Simulation& s, const Curve& et, double dg, double g_end, Visit visit) {
+  for (double g = dg; g <= g_end + 1e-12; g += dg) {
+    REQUIRE(run_to(s, g));
+    visit(s.probe().stress, et.at(g));
+  }
+}
+
 }  // namespace
 
 TEST_CASE("elastic probe history matches elementtest (tau, sig_xx within 1 % to gamma = 1)",
@@ -84,19 +104,14 @@ TEST_CASE("elastic probe history matches elementtest (tau, sig_xx within 1 % to 
   const Curve et = run_elementtest("elastic_green_naghdi.json", 1.0, 1000, "et_elastic");
   Simulation s(make_config(R"({"specimen": {"boundary_layers": 2}, "loading": {"shear_rate": 0.1},
                                "options": {"configuration": "reference", "hourglass": 0.5}})"));
-  double e_tau = 0, e_sxx = 0, max_tau = 0, max_sxx = 0;
-  for (double g = 0.1; g <= 1.0 + 1e-12; g += 0.1) {
-    REQUIRE(run_to(s, g));
-    const auto r = et.at(g);
-    const auto& sig = s.probe().stress;
-    e_tau = std::max(e_tau, std::abs(sig(0, 1) - r[3]));
-    e_sxx = std::max(e_sxx, std::abs(sig(0, 0) - r[2]));
-    max_tau = std::max(max_tau, std::abs(r[3]));
-    max_sxx = std::max(max_sxx, std::abs(r[2]));
-  }
-  INFO("tau error " << e_tau / max_tau << ", sig_xx error " << e_sxx / max_sxx);
-  CHECK(e_tau < 0.01 * max_tau);
-  CHECK(e_sxx < 0.01 * max_sxx);
+  MaxError tau, sxx;
+  at_stations(s, et, 0.1, 1.0, [&](const geo::models::Mat3& sig, const std::vector<double>& r) {
+    tau.add(sig(0, 1), r[3], std::abs(r[3]));
+    sxx.add(sig(0, 0), r[2], std::abs(r[2]));
+  });
+  INFO("tau error " << tau.error / tau.scale << ", sig_xx error " << sxx.error / sxx.scale);
+  CHECK(tau.error < 0.01 * tau.scale);
+  CHECK(sxx.error < 0.01 * sxx.scale);
 }
 
 TEST_CASE("SYS case-1 probe history matches elementtest (p, q within 2 % to gamma = 0.1)",
@@ -106,18 +121,13 @@ TEST_CASE("SYS case-1 probe history matches elementtest (p, q within 2 % to gamm
                                "specimen": {"boundary_layers": 2},
                                "loading": {"shear_rate": 1.0, "gamma": 0.1},
                                "options": {"configuration": "reference", "hourglass": 0.5}})"));
-  double e_p = 0, e_q = 0, max_p = 0, max_q = 0;
-  for (double g = 0.01; g <= 0.1 + 1e-12; g += 0.01) {
-    REQUIRE(run_to(s, g));
-    const auto r = et.at(g);
-    const auto& sig = s.probe().stress;
-    e_p = std::max(e_p, std::abs(geo::models::mean_pressure(sig) - r[0]));
-    e_q = std::max(e_q, std::abs(geo::models::von_mises(sig) - r[1]));
-    max_p = std::max(max_p, r[0]);
-    max_q = std::max(max_q, r[1]);
-  }
-  INFO("p error " << e_p / max_p << ", q error " << e_q / max_q);
-  CHECK(e_p < 0.02 * max_p);
-  CHECK(e_q < 0.02 * max_q);
+  MaxError p, q;
+  at_stations(s, et, 0.01, 0.1, [&](const geo::models::Mat3& sig, const std::vector<double>& r) {
+    p.add(geo::models::mean_pressure(sig), r[0], r[0]);
+    q.add(geo::models::von_mises(sig), r[1], r[1]);
+  });
+  INFO("p error " << p.error / p.scale << ", q error " << q.error / q.scale);
+  CHECK(p.error < 0.02 * p.scale);
+  CHECK(q.error < 0.02 * q.scale);
 }
 #endif
