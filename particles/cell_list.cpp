@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <limits>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace geo::particles {
 
 void CellList::build(const double* x, const double* y, int n, double cell_size, bool parallel) {
@@ -45,18 +49,49 @@ void CellList::build(const double* x, const double* y, int n, double cell_size, 
   start_.assign(ncell + 1, 0);
   cell_.resize(n);
   sorted_.resize(n);
-#pragma omp parallel for if (parallel) schedule(static)
-  for (int i = 0; i < n; ++i) {
-    const int cx = cell_coord((x[i] - x0_) * inv_cell_, ncx_);
-    const int cy = cell_coord((y[i] - y0_) * inv_cell_, ncy_);
-    cell_[i] = cy * ncx_ + cx;
+  // Cell keys and a stable counting sort, in parallel: thread t counts and then places the
+  // particles of its contiguous index range t; cell c receives the ranges in the order t = 0, 1,
+  // ..., so the result is the serial one (ascending index inside each cell) for any thread count.
+#ifdef _OPENMP
+  const int max_threads = parallel ? omp_get_max_threads() : 1;
+#else
+  const int max_threads = 1;
+#endif
+  offset_.assign(static_cast<std::size_t>(max_threads) * ncell, 0);
+#pragma omp parallel if (parallel) num_threads(max_threads)
+  {
+#ifdef _OPENMP
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+    const int t = 0, nt = 1;
+#endif
+    const int i0 = static_cast<int>(static_cast<long>(n) * t / nt);
+    const int i1 = static_cast<int>(static_cast<long>(n) * (t + 1) / nt);
+    int* mine = offset_.data() + static_cast<std::size_t>(t) * ncell;
+    for (int i = i0; i < i1; ++i) {
+      const int cx = cell_coord((x[i] - x0_) * inv_cell_, ncx_);
+      const int cy = cell_coord((y[i] - y0_) * inv_cell_, ncy_);
+      cell_[i] = cy * ncx_ + cx;
+      ++mine[cell_[i]];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      // counts -> first slot of each (thread, cell) range; start_[c] = first slot of cell c
+      int next = 0;
+      for (int c = 0; c < ncell; ++c) {
+        start_[c] = next;
+        for (int u = 0; u < nt; ++u) {
+          int& o = offset_[static_cast<std::size_t>(u) * ncell + c];
+          const int count = o;
+          o = next;
+          next += count;
+        }
+      }
+      start_[ncell] = next;
+    }
+    for (int i = i0; i < i1; ++i) sorted_[mine[cell_[i]]++] = i;
   }
-  for (int i = 0; i < n; ++i) ++start_[cell_[i] + 1];
-  for (int c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
-  // Stable counting sort: fill in index order.
-  std::vector<int>& fill = fill_;
-  fill.assign(start_.begin(), start_.end() - 1);
-  for (int i = 0; i < n; ++i) sorted_[fill[cell_[i]]++] = i;
   xs_.resize(n);
   ys_.resize(n);
 #pragma omp parallel for if (parallel) schedule(static)

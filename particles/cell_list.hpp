@@ -59,7 +59,7 @@ class CellList {
   std::vector<int> sorted_;      ///< particle indices by cell
   std::vector<double> xs_, ys_;  ///< positions in the order of sorted_
   std::vector<int> cell_;        ///< cell of each particle
-  std::vector<int> fill_;        ///< scratch for the counting sort
+  std::vector<int> offset_;      ///< counting-sort scratch: per thread and cell
 };
 
 }  // namespace geo::particles
