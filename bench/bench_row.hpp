@@ -37,8 +37,8 @@ struct ParticleBenchOptions {
   double h_over_dx = 1.2;
   int steps = 20;            ///< steps per run from the start (N < 1e6)
   int steps_large = 5;       ///< steps per run at N >= 1e6
-  int rounds = 3;            ///< rounds over all (size, threads) of a case (N < 1e6)
-  int rounds_large = 2;      ///< rounds at N >= 1e6
+  int rounds = 5;            ///< rounds over all (size, threads) of a case (N < 1e6)
+  int rounds_large = 3;      ///< rounds at N >= 1e6
   double min_seconds = 0.3;  ///< per (size, threads): fresh runs repeated up to this total
   std::string only;          ///< run only cases whose "case/method" contains this text
   bool sys = true;           ///< also the SYS Cam-clay case 1 material (else elastic only)

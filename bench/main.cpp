@@ -29,7 +29,7 @@ const char* kUsage =
     "--quick runs a subset in under a minute. The other flags select particle rows only\n"
     "(sizes in free particles, thread counts, h/dx, steps per run, cases\n"
     "whose \"case/method\" contains the text, e.g. shear_elastic_paper/sph). Each case times\n"
-    "all its (size, threads) configurations once per round, R rounds (default 3, 2 at 1e6),\n"
+    "all its (size, threads) configurations once per round, R rounds (default 5, 3 at 1e6),\n"
     "and keeps the best of each, so speed-ups and size ratios come from the same minutes.";
 
 template <class T>
@@ -45,7 +45,7 @@ std::vector<T> parse_list(const std::string& s) {
 
 int main(int argc, char** argv) {
   std::string dir = "out/bench";
-  bool quick = false, particles_only = false, custom = false;
+  bool quick = false, particles_only = false, custom = false, rounds_given = false;
   geo::bench::ParticleBenchOptions po;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
       custom = true;
     } else if (a == "--rounds" && has_value) {
       po.rounds = po.rounds_large = std::max(1, std::atoi(argv[++i]));
+      rounds_given = true;
     } else if (a == "--only" && has_value) {
       po.only = argv[++i];
       custom = true;
@@ -96,6 +97,7 @@ int main(int argc, char** argv) {
     if (quick && !custom) {
       po.sizes = {1000, 10000};
       po.min_seconds = 0.1;
+      if (!rounds_given) po.rounds = 3;
     }
     std::printf("particle steps (h = %g dx):\n", po.h_over_dx);
     geo::bench::bench_particles(rows, po);
