@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 
 #include "bench/bench_row.hpp"
@@ -127,8 +128,10 @@ struct Timed {
   std::unique_ptr<Simulation> last;  ///< the last run's simulation (for the pair loop)
 };
 
-/// Runs `steps` steps of dt = stable_dt() from the start, repeated on fresh simulations until
-/// the timed total reaches min_s (construction not timed). The time is the best
+constexpr int kWarmupSteps = 2;
+
+/// Runs `steps` steps of dt = stable_dt() after kWarmupSteps untimed ones, repeated on fresh
+/// simulations until the timed total reaches min_s (construction not timed). The time is the best
 /// repetition's; the memory is measured on the first.
 Timed time_steps(const particles::RunConfig& cfg, int steps, double min_s) {
   Timed t;
@@ -139,6 +142,15 @@ Timed time_steps(const particles::RunConfig& cfg, int steps, double min_s) {
     const double heap0 = heap_bytes();
     t.last = std::make_unique<Simulation>(cfg);
     Simulation& s = *t.last;
+    // Untimed warm-up steps: the first steps after construction are up to 20 % slower
+    // (caches, TLB, first touch of scratch), which is not the cost of a long run's step.
+    for (int k = 0; k < kWarmupSteps && t.ok; ++k) {
+      if (!s.step(s.stable_dt())) {
+        t.ok = false;
+        t.reason = s.breakdown().reason;
+      }
+    }
+    if (!t.ok) break;
     const auto t0 = Clock::now();
     for (int k = 0; k < steps; ++k) {
       if (!s.step(s.stable_dt())) {
@@ -166,6 +178,7 @@ struct Slot {
   particles::RunConfig cfg;
   long n_free = 0, steps = 0;
   double seconds = 1e300, pair = 1e300, bytes = 0.0;
+  std::vector<double> round_seconds;  ///< the time of each round (steps steps)
   bool ok = true;
   std::string reason, model;
 };
@@ -174,6 +187,20 @@ const Slot* find_slot(const std::vector<Slot>& slots, long size, int threads) {
   for (const Slot& s : slots)
     if (s.size == size && s.threads == threads && s.steps > 0) return &s;
   return nullptr;
+}
+
+/// Median over the rounds both slots ran of (time per particle-step of `num`) / (that of
+/// `den`): each ratio compares two measurements of the same round, seconds apart, so a
+/// change of the machine's speed between rounds does not enter it. NaN without a common round.
+double median_round_ratio(const Slot& num, const Slot& den) {
+  std::vector<double> r;
+  const std::size_t n = std::min(num.round_seconds.size(), den.round_seconds.size());
+  for (std::size_t k = 0; k < n; ++k)
+    r.push_back((num.round_seconds[k] / (num.steps * static_cast<double>(num.n_free))) /
+                (den.round_seconds[k] / (den.steps * static_cast<double>(den.n_free))));
+  if (r.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(r.begin(), r.end());
+  return r.size() % 2 ? r[r.size() / 2] : 0.5 * (r[r.size() / 2 - 1] + r[r.size() / 2]);
 }
 
 }  // namespace
@@ -218,6 +245,7 @@ void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o)
               sl.steps = t.steps;
             }
             sl.seconds = std::min(sl.seconds, t.seconds);
+            if (t.ok) sl.round_seconds.push_back(t.seconds);
             sl.pair = std::min(sl.pair, pair_loop_seconds(s, std::min(0.05, per_step)));
             sl.ok = t.ok;
             sl.reason = t.reason;
@@ -238,9 +266,9 @@ void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o)
           row.bytes_per_particle = sl.bytes;
           row.ns_per_call = 1e9 * per_step / sl.n_free;
           if (const Slot* one = find_slot(slots, sl.size, 1))
-            row.speedup = one->seconds / one->steps / per_step;
+            row.speedup = 1.0 / median_round_ratio(sl, *one);
           if (const Slot* ref = find_slot(slots, 10000, sl.threads))
-            row.cost_vs_1e4 = row.ns_per_call / (1e9 * ref->seconds / ref->steps / ref->n_free);
+            row.cost_vs_1e4 = median_round_ratio(sl, *ref);
           rows.push_back(row);
           std::printf(
               "  %-26s %-4s %-14s N=%8ld T=%d  %9.3e p-steps/s  %6.1f ns  x%5.1f pair"

@@ -19,11 +19,11 @@ struct BenchRow {
   double pair_loop_ratio = 0.0;  ///< step cost / bare pair-loop cost (0 when not measured)
   double bytes_per_particle = 0.0;
   double ns_per_call = 0.0;
-  /// Particle rows: throughput / the 1-thread throughput of the same case, method and size,
-  /// measured in the same rounds (NaN when not measured).
+  /// Particle rows: throughput / the 1-thread throughput of the same case, method and size:
+  /// the median over the rounds of the ratio within each round (NaN when not measured).
   double speedup = std::numeric_limits<double>::quiet_NaN();
   /// Particle rows: ns per particle-step / that of the same case, method and thread count
-  /// at 1e4 particles, measured in the same rounds (NaN when not measured).
+  /// at 1e4 particles: the median over the rounds of the ratio within each round.
   double cost_vs_1e4 = std::numeric_limits<double>::quiet_NaN();
 };
 
