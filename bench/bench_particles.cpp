@@ -142,8 +142,8 @@ Timed time_steps(const particles::RunConfig& cfg, int steps, double min_s) {
     const double heap0 = heap_bytes();
     t.last = std::make_unique<Simulation>(cfg);
     Simulation& s = *t.last;
-    // Untimed warm-up steps: the first steps after construction are up to 20 % slower
-    // (caches, TLB, first touch of scratch), which is not the cost of a long run's step.
+    // Untimed warm-up steps: the first steps after a construction were 10-20 % slower in a
+    // probe (caches, TLB, scratch), which is not the cost of a long run's step.
     for (int k = 0; k < kWarmupSteps && t.ok; ++k) {
       if (!s.step(s.stable_dt())) {
         t.ok = false;
@@ -178,7 +178,6 @@ struct Slot {
   particles::RunConfig cfg;
   long n_free = 0, steps = 0;
   double seconds = 1e300, pair = 1e300, bytes = 0.0;
-  std::vector<double> round_seconds;  ///< the time of each round (steps steps)
   bool ok = true;
   std::string reason, model;
 };
@@ -189,18 +188,10 @@ const Slot* find_slot(const std::vector<Slot>& slots, long size, int threads) {
   return nullptr;
 }
 
-/// Median over the rounds both slots ran of (time per particle-step of `num`) / (that of
-/// `den`): each ratio compares two measurements of the same round, seconds apart, so a
-/// change of the machine's speed between rounds does not enter it. NaN without a common round.
-double median_round_ratio(const Slot& num, const Slot& den) {
-  std::vector<double> r;
-  const std::size_t n = std::min(num.round_seconds.size(), den.round_seconds.size());
-  for (std::size_t k = 0; k < n; ++k)
-    r.push_back((num.round_seconds[k] / (num.steps * static_cast<double>(num.n_free))) /
-                (den.round_seconds[k] / (den.steps * static_cast<double>(den.n_free))));
-  if (r.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(r.begin(), r.end());
-  return r.size() % 2 ? r[r.size() / 2] : 0.5 * (r[r.size() / 2 - 1] + r[r.size() / 2]);
+/// (time per particle-step of `num`) / (that of `den`), both the best of their rounds.
+double cost_ratio(const Slot& num, const Slot& den) {
+  return (num.seconds / (num.steps * static_cast<double>(num.n_free))) /
+         (den.seconds / (den.steps * static_cast<double>(den.n_free)));
 }
 
 }  // namespace
@@ -235,7 +226,7 @@ void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o)
             if (round >= sl.rounds || !sl.ok) continue;
             set_threads(sl.threads);
             const int steps = sl.size >= 1000000 ? o.steps_large : o.steps;
-            Timed t = time_steps(sl.cfg, steps, o.min_seconds / sl.rounds);
+            Timed t = time_steps(sl.cfg, steps, o.min_seconds);
             const Simulation& s = *t.last;
             const double per_step = t.seconds / t.steps;
             if (round == 0) {
@@ -245,7 +236,6 @@ void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o)
               sl.steps = t.steps;
             }
             sl.seconds = std::min(sl.seconds, t.seconds);
-            if (t.ok) sl.round_seconds.push_back(t.seconds);
             sl.pair = std::min(sl.pair, pair_loop_seconds(s, std::min(0.05, per_step)));
             sl.ok = t.ok;
             sl.reason = t.reason;
@@ -266,9 +256,9 @@ void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o)
           row.bytes_per_particle = sl.bytes;
           row.ns_per_call = 1e9 * per_step / sl.n_free;
           if (const Slot* one = find_slot(slots, sl.size, 1))
-            row.speedup = 1.0 / median_round_ratio(sl, *one);
+            row.speedup = 1.0 / cost_ratio(sl, *one);
           if (const Slot* ref = find_slot(slots, 10000, sl.threads))
-            row.cost_vs_1e4 = median_round_ratio(sl, *ref);
+            row.cost_vs_1e4 = cost_ratio(sl, *ref);
           rows.push_back(row);
           std::printf(
               "  %-26s %-4s %-14s N=%8ld T=%d  %9.3e p-steps/s  %6.1f ns  x%5.1f pair"

@@ -19,11 +19,11 @@ struct BenchRow {
   double pair_loop_ratio = 0.0;  ///< step cost / bare pair-loop cost (0 when not measured)
   double bytes_per_particle = 0.0;
   double ns_per_call = 0.0;
-  /// Particle rows: throughput / the 1-thread throughput of the same case, method and size:
-  /// the median over the rounds of the ratio within each round (NaN when not measured).
+  /// Particle rows: throughput / the 1-thread throughput of the same case, method and size,
+  /// both the best of the same interleaved rounds (NaN when not measured).
   double speedup = std::numeric_limits<double>::quiet_NaN();
   /// Particle rows: ns per particle-step / that of the same case, method and thread count
-  /// at 1e4 particles: the median over the rounds of the ratio within each round.
+  /// at 1e4 particles, both the best of the same interleaved rounds (NaN when not measured).
   double cost_vs_1e4 = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -35,13 +35,13 @@ struct ParticleBenchOptions {
   std::vector<long> sizes = {1000, 10000, 100000, 1000000};  ///< free particles (squares)
   std::vector<int> threads = {1, 2};
   double h_over_dx = 1.2;
-  int steps = 20;            ///< steps per run from the start (N < 1e6)
-  int steps_large = 5;       ///< steps per run at N >= 1e6
-  int rounds = 5;            ///< rounds over all (size, threads) of a case (N < 1e6)
-  int rounds_large = 3;      ///< rounds at N >= 1e6
-  double min_seconds = 0.3;  ///< per (size, threads): fresh runs repeated up to this total
-  std::string only;          ///< run only cases whose "case/method" contains this text
-  bool sys = true;           ///< also the SYS Cam-clay case 1 material (else elastic only)
+  int steps = 20;             ///< steps per run from the start (N < 1e6)
+  int steps_large = 5;        ///< steps per run at N >= 1e6
+  int rounds = 5;             ///< rounds over all (size, threads) of a case (N < 1e6)
+  int rounds_large = 3;       ///< rounds at N >= 1e6
+  double min_seconds = 0.15;  ///< per (size, threads) and round: fresh runs up to this total
+  std::string only;           ///< run only cases whose "case/method" contains this text
+  bool sys = true;            ///< also the SYS Cam-clay case 1 material (else elastic only)
 };
 
 /// SPH and SSPH steps (elastic and SYS case 1; the paper's options and the documented best

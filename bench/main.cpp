@@ -30,7 +30,7 @@ const char* kUsage =
     "(sizes in free particles, thread counts, h/dx, steps per run, cases\n"
     "whose \"case/method\" contains the text, e.g. shear_elastic_paper/sph). Each case times\n"
     "all its (size, threads) configurations once per round, R rounds (default 5, 3 at 1e6),\n"
-    "and keeps the best of each, so speed-ups and size ratios come from the same minutes.";
+    "and keeps the best of each; speed-ups and size ratios are ratios of these bests.";
 
 template <class T>
 std::vector<T> parse_list(const std::string& s) {
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
     }
     if (quick && !custom) {
       po.sizes = {1000, 10000};
-      po.min_seconds = 0.1;
+      po.min_seconds = 0.04;
       if (!rounds_given) po.rounds = 3;
     }
     std::printf("particle steps (h = %g dx):\n", po.h_over_dx);
