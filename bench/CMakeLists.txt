@@ -1,4 +1,4 @@
-add_executable(bench main.cpp bench_row.cpp targets.cpp bench_models.cpp bench_particles.cpp
+add_executable(bench main.cpp bench_row.cpp targets.cpp cpu_check.cpp bench_models.cpp bench_particles.cpp
                      bench_elementtest.cpp)
 target_include_directories(bench PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(bench PRIVATE geo_models geo_particles geo_elementtest OpenMP::OpenMP_CXX)

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "bench/bench_row.hpp"
+#include "bench/cpu_check.hpp"
 #include "bench/timer.hpp"
 #include "common/json_input.hpp"
 #include "common/output.hpp"
@@ -221,7 +222,15 @@ void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o)
             slots.push_back(std::move(sl));
           }
         }
+        const bool two_threads = std::find_if(o.threads.begin(), o.threads.end(),
+                                              [](int t) { return t > 1; }) != o.threads.end();
+        double cpu_min = 1e300, cpu_max = 0.0;
         for (int round = 0; round < max_rounds; ++round) {
+          if (two_threads) {
+            const double c = cpu_two_thread_speedup();
+            cpu_min = std::min(cpu_min, c);
+            cpu_max = std::max(cpu_max, c);
+          }
           for (Slot& sl : slots) {
             if (round >= sl.rounds || !sl.ok) continue;
             set_threads(sl.threads);
@@ -285,6 +294,21 @@ void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o)
             rows.push_back(p);
             pair_rows_done.push_back(key);
           }
+        }
+        if (two_threads) {
+          BenchRow c;
+          c.case_name = case_name;
+          c.method = "cpu_check";
+          c.model = "none";
+          c.n_particles = 0;
+          c.threads = 2;
+          c.steps = max_rounds;
+          c.speedup = cpu_min;
+          rows.push_back(c);
+          std::printf(
+              "  %-26s %-4s compute-bound loop, 2 threads / 1 thread over the rounds: "
+              "%.2f - %.2f\n",
+              case_name.c_str(), method, cpu_min, cpu_max);
         }
         std::fflush(stdout);
       }

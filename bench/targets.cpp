@@ -64,10 +64,21 @@ std::string target_summary(const std::vector<BenchRow>& rows) {
       any = true;
       const double v = t.value(r);
       const bool met = std::isfinite(v) && (t.at_least ? v >= t.bound : v <= t.bound);
-      std::snprintf(line, sizeof line, "  %-8s %-26s %-4s T=%d N=%-8ld %10.4g %s\n",
+      std::snprintf(line, sizeof line, "  %-8s %-26s %-4s T=%d N=%-8ld %10.4g %s",
                     met ? "met" : "NOT met", r.case_name.c_str(), r.method.c_str(), r.threads,
                     r.n_particles, v, t.unit);
       out += line;
+      if (r.threads > 1) {
+        // The machine's own 2-thread speed-up on pure arithmetic in this case's rounds.
+        for (const BenchRow& c : rows)
+          if (c.method == "cpu_check" && c.case_name == r.case_name) {
+            std::snprintf(line, sizeof line, "  (machine: compute-bound loop >= %.2f x)",
+                          c.speedup);
+            out += line;
+            break;
+          }
+      }
+      out += "\n";
     }
     if (!any) out += "  not measured in this run\n";
   }
