@@ -46,7 +46,7 @@ void CellList::build(const double* x, const double* y, int n, double cell_size, 
     ncy_ = std::max(1, static_cast<int>((ymax - ymin) * inv_cell_ + 1.0));
   }
   const int ncell = ncx_ * ncy_;
-  start_.assign(ncell + 1, 0);
+  start_.resize(ncell + 1);  // every entry is written by the sort below
   cell_.resize(n);
   sorted_.resize(n);
   // Cell keys and a stable counting sort, in parallel: thread t counts and then places the
