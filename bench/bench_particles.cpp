@@ -195,10 +195,107 @@ double cost_ratio(const Slot& num, const Slot& den) {
          (den.seconds / (den.steps * static_cast<double>(den.n_free)));
 }
 
+/// The interleaved rounds of one case: every (size, threads) configuration is timed in each
+/// round, round after round, so the ratios between them (speed-up, cost against 1e4) compare
+/// measurements made minutes apart at most, whatever the machine's speed does in between.
+/// cpu_min / cpu_max: the range of cpu_two_thread_speedup() over the rounds (when measured).
+std::vector<Slot> time_case(const char* method, const MaterialCase& mat, const Setting& setting,
+                            const ParticleBenchOptions& o, bool two_threads, double& cpu_min,
+                            double& cpu_max) {
+  std::vector<Slot> slots;
+  int max_rounds = 0;
+  for (long n : o.sizes) {
+    for (int threads : o.threads) {
+      Slot sl;
+      sl.size = n;
+      sl.threads = threads;
+      sl.rounds = n >= 1000000 ? o.rounds_large : o.rounds;
+      sl.cfg = make_config(method, mat, setting, side_for(n), o.h_over_dx);
+      max_rounds = std::max(max_rounds, sl.rounds);
+      slots.push_back(std::move(sl));
+    }
+  }
+  cpu_min = 1e300;
+  cpu_max = 0.0;
+  for (int round = 0; round < max_rounds; ++round) {
+    if (two_threads) {
+      const double c = cpu_two_thread_speedup();
+      cpu_min = std::min(cpu_min, c);
+      cpu_max = std::max(cpu_max, c);
+    }
+    for (Slot& sl : slots) {
+      if (round >= sl.rounds || !sl.ok) continue;
+      set_threads(sl.threads);
+      const int steps = sl.size >= 1000000 ? o.steps_large : o.steps;
+      Timed t = time_steps(sl.cfg, steps, o.min_seconds);
+      const Simulation& s = *t.last;
+      const double per_step = t.seconds / t.steps;
+      if (round == 0) {
+        sl.bytes = t.bytes_per_particle;
+        sl.n_free = s.n_free();
+        sl.model = s.model().name();
+        sl.steps = t.steps;
+      }
+      sl.seconds = std::min(sl.seconds, t.seconds);
+      sl.pair = std::min(sl.pair, pair_loop_seconds(s, std::min(0.05, per_step)));
+      sl.ok = t.ok;
+      sl.reason = t.reason;
+    }
+  }
+  return slots;
+}
+
+/// The bench.csv row of one configuration (speed-up and cost against 1e4 from its case's
+/// other slots), printed as it is added.
+BenchRow step_row(const std::string& case_name, const char* method, const Slot& sl,
+                  const std::vector<Slot>& slots) {
+  const double per_step = sl.seconds / sl.steps;
+  BenchRow row;
+  row.case_name = case_name;
+  row.method = method;
+  row.model = sl.model;
+  row.n_particles = sl.n_free;
+  row.threads = sl.threads;
+  row.steps = sl.steps;
+  row.seconds = sl.seconds;
+  row.particle_steps_per_s = sl.n_free * sl.steps / sl.seconds;
+  row.pair_loop_ratio = per_step / sl.pair;
+  row.bytes_per_particle = sl.bytes;
+  row.ns_per_call = 1e9 * per_step / sl.n_free;
+  if (const Slot* one = find_slot(slots, sl.size, 1)) row.speedup = 1.0 / cost_ratio(sl, *one);
+  if (const Slot* ref = find_slot(slots, 10000, sl.threads)) row.cost_vs_1e4 = cost_ratio(sl, *ref);
+  std::printf(
+      "  %-26s %-4s %-14s N=%8ld T=%d  %9.3e p-steps/s  %6.1f ns  x%5.1f pair"
+      "  %6.0f B/p  speed-up %5.2f  cost/1e4 %5.2f%s%s\n",
+      row.case_name.c_str(), method, row.model.c_str(), row.n_particles, sl.threads,
+      row.particle_steps_per_s, row.ns_per_call, row.pair_loop_ratio, row.bytes_per_particle,
+      row.speedup, row.cost_vs_1e4, sl.ok ? "" : "  BREAKDOWN: ", sl.reason.c_str());
+  return row;
+}
+
+/// The pair-loop row of one (size, threads) configuration.
+BenchRow pair_loop_row(const Slot& sl, double h_over_dx) {
+  BenchRow p;
+  p.case_name = "pair_loop_kernel_sum";
+  if (h_over_dx != 1.2) p.case_name += "_h" + format_double(h_over_dx);
+  p.method = "pair_loop";
+  p.model = "none";
+  p.n_particles = sl.n_free;
+  p.threads = sl.threads;
+  p.steps = 1;
+  p.seconds = sl.pair;
+  p.particle_steps_per_s = sl.n_free / sl.pair;
+  p.pair_loop_ratio = 1.0;
+  p.ns_per_call = 1e9 * sl.pair / sl.n_free;
+  return p;
+}
+
 }  // namespace
 
 void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o) {
   std::vector<std::pair<long, int>> pair_rows_done;  // (size, threads) with a pair-loop row
+  const bool two_threads = std::find_if(o.threads.begin(), o.threads.end(),
+                                        [](int t) { return t > 1; }) != o.threads.end();
   for (const Setting& setting : kSettings) {
     for (const MaterialCase& mat : kMaterials) {
       if (!o.sys && &mat != &kMaterials[0]) continue;
@@ -206,92 +303,15 @@ void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o)
         std::string case_name = std::string(mat.name) + "_" + setting.name;
         if (o.h_over_dx != 1.2) case_name += "_h" + format_double(o.h_over_dx);
         if ((case_name + "/" + method).find(o.only) == std::string::npos) continue;
-        // Every (size, threads) of this case is timed in each round, round after round, so
-        // the ratios between them (speed-up, cost against 1e4) compare measurements made
-        // minutes apart at most, whatever the machine's speed does in between.
-        std::vector<Slot> slots;
-        int max_rounds = 0;
-        for (long n : o.sizes) {
-          for (int threads : o.threads) {
-            Slot sl;
-            sl.size = n;
-            sl.threads = threads;
-            sl.rounds = n >= 1000000 ? o.rounds_large : o.rounds;
-            sl.cfg = make_config(method, mat, setting, side_for(n), o.h_over_dx);
-            max_rounds = std::max(max_rounds, sl.rounds);
-            slots.push_back(std::move(sl));
-          }
-        }
-        const bool two_threads = std::find_if(o.threads.begin(), o.threads.end(),
-                                              [](int t) { return t > 1; }) != o.threads.end();
-        double cpu_min = 1e300, cpu_max = 0.0;
-        for (int round = 0; round < max_rounds; ++round) {
-          if (two_threads) {
-            const double c = cpu_two_thread_speedup();
-            cpu_min = std::min(cpu_min, c);
-            cpu_max = std::max(cpu_max, c);
-          }
-          for (Slot& sl : slots) {
-            if (round >= sl.rounds || !sl.ok) continue;
-            set_threads(sl.threads);
-            const int steps = sl.size >= 1000000 ? o.steps_large : o.steps;
-            Timed t = time_steps(sl.cfg, steps, o.min_seconds);
-            const Simulation& s = *t.last;
-            const double per_step = t.seconds / t.steps;
-            if (round == 0) {
-              sl.bytes = t.bytes_per_particle;
-              sl.n_free = s.n_free();
-              sl.model = s.model().name();
-              sl.steps = t.steps;
-            }
-            sl.seconds = std::min(sl.seconds, t.seconds);
-            sl.pair = std::min(sl.pair, pair_loop_seconds(s, std::min(0.05, per_step)));
-            sl.ok = t.ok;
-            sl.reason = t.reason;
-          }
-        }
+        double cpu_min = 0.0, cpu_max = 0.0;
+        const std::vector<Slot> slots =
+            time_case(method, mat, setting, o, two_threads, cpu_min, cpu_max);
         for (const Slot& sl : slots) {
-          const double per_step = sl.seconds / sl.steps;
-          BenchRow row;
-          row.case_name = case_name;
-          row.method = method;
-          row.model = sl.model;
-          row.n_particles = sl.n_free;
-          row.threads = sl.threads;
-          row.steps = sl.steps;
-          row.seconds = sl.seconds;
-          row.particle_steps_per_s = sl.n_free * sl.steps / sl.seconds;
-          row.pair_loop_ratio = per_step / sl.pair;
-          row.bytes_per_particle = sl.bytes;
-          row.ns_per_call = 1e9 * per_step / sl.n_free;
-          if (const Slot* one = find_slot(slots, sl.size, 1))
-            row.speedup = 1.0 / cost_ratio(sl, *one);
-          if (const Slot* ref = find_slot(slots, 10000, sl.threads))
-            row.cost_vs_1e4 = cost_ratio(sl, *ref);
-          rows.push_back(row);
-          std::printf(
-              "  %-26s %-4s %-14s N=%8ld T=%d  %9.3e p-steps/s  %6.1f ns  x%5.1f pair"
-              "  %6.0f B/p  speed-up %5.2f  cost/1e4 %5.2f%s%s\n",
-              row.case_name.c_str(), method, row.model.c_str(), row.n_particles, sl.threads,
-              row.particle_steps_per_s, row.ns_per_call, row.pair_loop_ratio,
-              row.bytes_per_particle, row.speedup, row.cost_vs_1e4,
-              sl.ok ? "" : "  BREAKDOWN: ", sl.reason.c_str());
+          rows.push_back(step_row(case_name, method, sl, slots));
           const std::pair<long, int> key(sl.size, sl.threads);
           if (std::find(pair_rows_done.begin(), pair_rows_done.end(), key) ==
               pair_rows_done.end()) {
-            BenchRow p;
-            p.case_name = "pair_loop_kernel_sum";
-            if (o.h_over_dx != 1.2) p.case_name += "_h" + format_double(o.h_over_dx);
-            p.method = "pair_loop";
-            p.model = "none";
-            p.n_particles = sl.n_free;
-            p.threads = sl.threads;
-            p.steps = 1;
-            p.seconds = sl.pair;
-            p.particle_steps_per_s = sl.n_free / sl.pair;
-            p.pair_loop_ratio = 1.0;
-            p.ns_per_call = 1e9 * sl.pair / sl.n_free;
-            rows.push_back(p);
+            rows.push_back(pair_loop_row(sl, o.h_over_dx));
             pair_rows_done.push_back(key);
           }
         }
@@ -302,7 +322,7 @@ void bench_particles(std::vector<BenchRow>& rows, const ParticleBenchOptions& o)
           c.model = "none";
           c.n_particles = 0;
           c.threads = 2;
-          c.steps = max_rounds;
+          for (const Slot& sl : slots) c.steps = std::max(c.steps, static_cast<long>(sl.rounds));
           c.speedup = cpu_min;
           rows.push_back(c);
           std::printf(
