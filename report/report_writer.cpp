@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/output.hpp"
+#include "report/text_numbers.hpp"
 
 namespace fs = std::filesystem;
 
@@ -179,8 +180,9 @@ std::string report_markdown(const ReportContent& c) {
     const RunOutcome& o = it->second;
     md << "| " << r.name << " | " << to_string(r.program) << " | " << settings(r) << " | "
        << o.status
-       << (o.message.empty() || o.status == "completed" ? ""
-                                                        : ": " + md_escape(shorten(o.message, 90)))
+       << (o.message.empty() || o.status == "completed"
+               ? ""
+               : ": " + md_escape(shorten(round_numbers(o.message), 90)))
        << " | " << num(o.gamma_reached, 4) << " / " << num(o.gamma_target, 4) << " | "
        << fixed(o.wall_time_s, 1) << " | " << md_escape(run_version(o)) << " | "
        << (o.reused ? "reused" : "run now") << " |\n";
@@ -296,8 +298,8 @@ std::string report_markdown(const ReportContent& c) {
           "adjusted to make a claim hold.\n\n";
     for (const auto& cl : *c.claims) {
       md << "### Claim " << cl.number << ": " << cl.claim << "\n\n**" << to_string(cl.verdict)
-         << ".** " << md_escape(cl.summary) << "\n\n";
-      for (const auto& e : cl.evidence) md << "- " << md_escape(e) << "\n";
+         << ".** " << md_escape(round_numbers(cl.summary)) << "\n\n";
+      for (const auto& e : cl.evidence) md << "- " << md_escape(round_numbers(e)) << "\n";
       md << "\n";
     }
   }
