@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "models/drucker_prager.hpp"
 #include "models/linear_elastic.hpp"
 #include "models/sys_cam_clay.hpp"
 
@@ -25,7 +26,7 @@ ModelInfo info_of() {
 
 std::vector<ModelInfo> register_builtin_models() {
   // A new model: one line here (see docs/adding_a_model.md).
-  return {info_of<LinearElastic>(), info_of<SysCamClay>()};
+  return {info_of<LinearElastic>(), info_of<SysCamClay>(), info_of<DruckerPrager>()};
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ TEST_CASE("Each bad value names its JSON path") {
              Contains(i("anisotropy_axis") + ": unknown value"));
   CHECK_THAT(error_of([](Json& j) { j["material"]["model"] = "sys_camclay"; }),
              Contains("/material/model: unknown model \"sys_camclay\" (known: linear_elastic, "
-                      "sys_cam_clay); did you mean \"sys_cam_clay\"?"));
+                      "sys_cam_clay, drucker_prager); did you mean \"sys_cam_clay\"?"));
   CHECK_THAT(error_of([](Json& j) { j["material"]["colour"] = "red"; }),
              Contains("/material/colour: unknown key"));
   CHECK_THAT(error_of([](Json& j) { j["material"] = 3; }),
