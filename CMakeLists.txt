@@ -11,6 +11,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(GEO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(GEO_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(GEO_PYTHON "Build the Python package geomech into <build>/python (python/README.md)" ON)
+# An ASan-instrumented extension module cannot be loaded into an uninstrumented python without
+# LD_PRELOAD of the sanitizer runtimes: the sanitizer build skips the Python package.
+if(GEO_PYTHON AND GEO_SANITIZE)
+  message(STATUS "GEO_SANITIZE=ON: the Python package (python/) and its tests are not built")
+  set(GEO_PYTHON OFF)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports false -Wrestrict positives inside std::string assignment at -O2/-O3
@@ -48,4 +55,8 @@ if(GEO_BUILD_TESTS)
   include(CTest)
   include(Catch)
   add_subdirectory(tests)
+endif()
+
+if(GEO_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -113,8 +113,9 @@ void read_restart(ObjectReader& r, Case& c) {
 
 }  // namespace
 
-Case read_case(const std::string& file) {
-  const Json root = load_json_file(file);
+Case read_case(const std::string& file) { return read_case_json(load_json_file(file), file); }
+
+Case read_case_json(const Json& root, const std::string& file) {
   ObjectReader r(root, "", file);
   Case c;
   c.file = file;

@@ -52,4 +52,9 @@ Json matrix_json(const Mat3& m);
 /// Reads and validates a case file. Throws InputError naming the file and the JSON path.
 Case read_case(const std::string& file);
 
+/// The same from a parsed case (in-memory callers, e.g. the Python package): `file` names the
+/// case in error messages, is the base for a relative material file name and gives the default
+/// title (its stem). Throws InputError naming `file` and the JSON path.
+Case read_case_json(const Json& root, const std::string& file);
+
 }  // namespace geo::elementtest

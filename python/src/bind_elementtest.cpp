@@ -1,0 +1,108 @@
+/// geomech._core: the element test (elementtest/): a case (JSON text or a file) in, the
+/// response columns and the meta.json content out. The case is read by the executable's
+/// reader, so every key the executable knows (and every error it reports) is the same here.
+#include <chrono>
+#include <filesystem>
+
+#include "bindings.hpp"
+#include "common/error.hpp"
+#include "common/output.hpp"
+#include "convert.hpp"
+#include "elementtest/case_file.hpp"
+#include "elementtest/driver.hpp"
+#include "elementtest/run_output.hpp"
+
+namespace geo::python {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+/// What one run hands back to Python (built without the GIL).
+struct Outcome {
+  ParsedTable table;
+  Json meta;
+  Json replay;  ///< null unless the run failed
+  std::vector<std::string> warnings;
+  bool completed = true;
+  std::string failure;
+  double read_s = 0.0, run_s = 0.0, post_s = 0.0;
+};
+
+/// Reads the case (file or JSON text), runs it and, when `out_dir` is not empty, writes the
+/// executable's files there (the folder is made; an existing non-empty one only with
+/// `overwrite`).
+Outcome run(const std::string& source, const std::string& file, bool from_file,
+            const std::string& out_dir, bool overwrite) {
+  Outcome o;
+  const auto t0 = Clock::now();
+  elementtest::Case c;
+  if (from_file) {
+    try {
+      c = elementtest::read_case(file);
+    } catch (const IoError& e) {
+      // As the executable: an unreadable case file is invalid input.
+      throw InputError("", "", e.what());
+    }
+  } else {
+    c = elementtest::read_case_json(parse_json_text(source, file), file);
+  }
+  if (!out_dir.empty()) prepare_output_dir(out_dir, overwrite);
+  const auto t1 = Clock::now();
+  const elementtest::RunResult r = elementtest::run_case(c, nullptr);
+  const auto t2 = Clock::now();
+  o.meta = elementtest::meta_json(c, r);
+  o.table = parse_csv(r.table.text());
+  o.warnings = c.material.warnings;
+  o.completed = r.completed();
+  if (!o.completed) o.replay = elementtest::replay_json(c, r);
+  if (!o.completed)
+    o.failure = file + ": stage " + std::to_string(r.failure->stage) +
+                " failed: " + r.failure->message;
+  if (!out_dir.empty()) elementtest::write_outputs(c, r, out_dir);
+  const auto t3 = Clock::now();
+  o.read_s = seconds_between(t0, t1);
+  o.run_s = seconds_between(t1, t2);
+  o.post_s = seconds_between(t2, t3);
+  return o;
+}
+
+}  // namespace
+
+void bind_elementtest(py::module_& m) {
+  m.def(
+      "run_element_test",
+      [](const std::string& source, const std::string& file, bool from_file,
+         const std::string& out_dir, bool overwrite) {
+        Outcome o;
+        {
+          py::gil_scoped_release nogil;
+          o = run(source, file, from_file, out_dir, overwrite);
+        }
+        const auto t0 = Clock::now();
+        py::dict d;
+        d["response"] = table_to_py(std::move(o.table));
+        d["meta"] = json_to_py(o.meta);
+        d["warnings"] = o.warnings;
+        d["completed"] = o.completed;
+        d["failure"] = o.failure;
+        d["replay"] = json_to_py(o.replay);
+        py::dict timing;
+        timing["read_s"] = o.read_s;
+        timing["run_s"] = o.run_s;
+        timing["post_s"] = o.post_s;
+        timing["convert_s"] = seconds_between(t0, Clock::now());
+        d["timing"] = timing;
+        return d;
+      },
+      py::arg("source"), py::arg("file"), py::arg("from_file"), py::arg("out_dir") = "",
+      py::arg("overwrite") = false,
+      "Runs one element-test case (JSON text, or the file `file` when from_file). The GIL is "
+      "released while the case is read and integrated. Raises InputError for a bad case.");
+}
+
+}  // namespace geo::python
