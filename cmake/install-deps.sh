@@ -3,6 +3,10 @@
 # Usage: cmake/install-deps.sh [--with-figures]
 set -euo pipefail
 pkgs=(build-essential cmake libeigen3-dev libsundials-dev catch2 nlohmann-json3-dev)
+# The Python package geomech (python/README.md; skipped with -DGEO_PYTHON=OFF): pybind11 and
+# numpy to build it, scipy (calibration), dask + distributed (studies), pytest (its tests).
+pkgs+=(pybind11-dev python3-dev python3-numpy python3-scipy python3-dask python3-distributed
+       python3-pytest)
 if [[ "${1:-}" == "--with-figures" ]]; then pkgs+=(python3-matplotlib); fi
 missing=()
 for p in "${pkgs[@]}"; do
