@@ -72,6 +72,7 @@ void CsvTable::add_row(const std::vector<double>& row) {
     body_ += format_double(row[i]);
   }
   body_ += '\n';
+  values_.insert(values_.end(), row.begin(), row.end());
   ++rows_;
 }
 

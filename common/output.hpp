@@ -25,6 +25,9 @@ class CsvTable {
   void add_row(const std::vector<double>& row);
   const std::vector<std::string>& header() const { return header_; }
   std::size_t rows() const { return rows_; }
+  /// Every value added, row after row (in-memory readers, e.g. the Python package: the same
+  /// doubles the text holds, since format_double round-trips).
+  const std::vector<double>& values() const { return values_; }
   std::string text() const { return text_header() + body_; }
   void write(const std::string& path) const { atomic_write(path, text()); }
 
@@ -32,6 +35,7 @@ class CsvTable {
   std::string text_header() const;
   std::vector<std::string> header_;
   std::string body_;
+  std::vector<double> values_;
   std::size_t rows_ = 0;
 };
 

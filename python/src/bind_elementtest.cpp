@@ -4,6 +4,8 @@
 #include <chrono>
 #include <filesystem>
 
+#include <pybind11/stl.h>
+
 #include "bindings.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
@@ -22,6 +24,21 @@ double seconds_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
+/// The response table by columns: from the stored doubles (the values the text holds), or by
+/// parsing the text when the rows are not all of the header's width.
+ParsedTable table_of(const CsvTable& t) {
+  const std::size_t n = t.header().size(), rows = t.rows();
+  const std::vector<double>& v = t.values();
+  if (v.size() != n * rows) return parse_csv(t.text());
+  ParsedTable p;
+  p.header = t.header();
+  p.rows = rows;
+  p.data.resize(v.size());
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < n; ++c) p.data[c * rows + r] = v[r * n + c];
+  return p;
+}
+
 /// What one run hands back to Python (built without the GIL).
 struct Outcome {
   ParsedTable table;
@@ -30,7 +47,7 @@ struct Outcome {
   std::vector<std::string> warnings;
   bool completed = true;
   std::string failure;
-  double read_s = 0.0, run_s = 0.0, post_s = 0.0;
+  double read_s = 0.0, run_s = 0.0, post_s = 0.0, table_s = 0.0;
 };
 
 /// Reads the case (file or JSON text), runs it and, when `out_dir` is not empty, writes the
@@ -56,7 +73,9 @@ Outcome run(const std::string& source, const std::string& file, bool from_file,
   const elementtest::RunResult r = elementtest::run_case(c, nullptr);
   const auto t2 = Clock::now();
   o.meta = elementtest::meta_json(c, r);
-  o.table = parse_csv(r.table.text());
+  const auto t_meta = Clock::now();
+  o.table = table_of(r.table);
+  o.table_s = seconds_between(t_meta, Clock::now());
   o.warnings = c.material.warnings;
   o.completed = r.completed();
   if (!o.completed) o.replay = elementtest::replay_json(c, r);
@@ -95,6 +114,7 @@ void bind_elementtest(py::module_& m) {
         timing["read_s"] = o.read_s;
         timing["run_s"] = o.run_s;
         timing["post_s"] = o.post_s;
+        timing["table_s"] = o.table_s;
         timing["convert_s"] = seconds_between(t0, Clock::now());
         d["timing"] = timing;
         return d;

@@ -12,6 +12,7 @@
 namespace geo::python {
 
 namespace py = pybind11;
+using models::Mat3;
 
 /// A JSON value as Python objects (dict, list, str, int, float, bool, None).
 py::object json_to_py(const Json& j);

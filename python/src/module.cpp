@@ -3,6 +3,8 @@
 /// releases the GIL.
 #include <pybind11/pybind11.h>
 
+#include <pybind11/stl.h>
+
 #include "bindings.hpp"
 #include "common/error.hpp"
 #include "common/json_input.hpp"
@@ -21,7 +23,8 @@ PYBIND11_MODULE(_core, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const geo::InputError& e) {
-      py::object ex = input_error(e.what());
+      py::object type = py::reinterpret_borrow<py::object>(input_error.ptr());
+      py::object ex = type(e.what());
       ex.attr("file") = e.file();
       ex.attr("path") = e.path();
       ex.attr("message") = e.message();

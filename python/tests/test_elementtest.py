@@ -128,13 +128,21 @@ def test_breakdown_returns_partial_response(tmp_path):
             "loading": [{"path": "simple_shear", "gamma": 0.001, "outputs": 5},
                         {"path": "simple_shear", "gamma": 0.5, "outputs": 1},
                         {"path": "simple_shear", "gamma": 0.2, "outputs": 3}],
-            "integrator": {"rtol": 1e-10, "atol": 1e-12, "max_steps": 20}}
+            "integrator": {"rtol": 1e-10, "atol": 1e-12, "max_steps": 200}}
     r = geomech.elementtest(case, out_dir=tmp_path / "o")
     assert not r.completed and r.status == "failed"
     assert r.meta["failure"]["stage"] == 2
-    assert len(r["gamma"]) == 6 and r["gamma"][-1] == pytest.approx(0.001)
+    assert "CV_TOO_MUCH_WORK" in r.meta["failure"]["message"]
+    assert len(r["gamma"]) == 6 and r["gamma"][-1] == pytest.approx(0.001, rel=1e-12)
     assert "stage 2 failed" in r.failure
-    assert r.replay["restart"] and (tmp_path / "o" / "replay.json").exists()
+    assert (tmp_path / "o" / "replay.json").exists()
+    # the replay (step limit lifted) ends where an uninterrupted run ends
+    replay = geomech.set_value(r.replay, "integrator/max_steps", 1000000)
+    resumed = geomech.elementtest(replay)
+    full = geomech.elementtest(geomech.set_value(case, "integrator/max_steps", 1000000))
+    assert full.completed and len(full) == 10
+    for k in ("sig_xx", "sig_yy", "sig_xy", "p", "q", "ocr", "structure", "zeta"):
+        assert resumed[k][-1] == pytest.approx(full[k][-1], rel=1e-6), k
 
 
 def test_threads_run_cases_in_parallel_with_the_same_results():

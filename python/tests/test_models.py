@@ -83,8 +83,13 @@ def test_objective_advance_rotates_the_stress_under_a_rigid_spin():
 def test_bad_material_names_the_json_path():
     with pytest.raises(geomech.InputError) as e:
         geomech.Model({"model": "linear_elastic", "parameters": {"G": 10.0, "nuu": 0.3}})
-    assert e.value.path.startswith("/material/parameters")
-    assert "nu" in e.value.message
+    assert e.value.path == "/material/parameters/nu"
+    assert "missing" in e.value.message
+    with pytest.raises(geomech.InputError) as e:
+        geomech.Model({"model": "linear_elastic", "parameters": {"G": 10.0, "nu": 0.3,
+                                                                 "nuu": 0.3}})
+    assert e.value.path == "/material/parameters/nuu"
+    assert "did you mean" in e.value.message and "nu" in e.value.message
     with pytest.raises(geomech.InputError) as e:
         geomech.Model({"model": "linear_elastik"})
     assert e.value.path == "/material/model"

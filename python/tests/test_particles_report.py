@@ -1,0 +1,49 @@
+"""geomech.run_particles and run_report on tiny runs (a few seconds)."""
+import numpy as np
+import pytest
+
+import geomech
+
+
+def tiny_run(gamma=0.05):
+    return {"schema_version": 1, "title": "6 x 6 SSPH, best options (python test)",
+            "method": "ssph", "kernel": "cubic_spline", "h_over_dx": 1.2,
+            "specimen": {"width": 1.0, "height": 1.0, "nx": 6, "ny": 6, "boundary_layers": 1},
+            "density": 1.0, "material": geomech.data_path("materials", "elastic_table1.json"),
+            "objective_rate": "green_naghdi",
+            "loading": {"path": "simple_shear", "gamma": gamma, "shear_rate": 0.05},
+            "time_step": {"cfl": 0.2}, "output": {"every_gamma": 0.01, "snapshots": [gamma]},
+            "options": {"divergence": "difference", "configuration": "reference",
+                        "hourglass": 0.5}}
+
+
+def test_particle_run_matches_the_element_test(tmp_path):
+    run = geomech.run_particles(tiny_run(), out_dir=tmp_path / "p")
+    assert run.completed and run.status == "completed"
+    h = run.history
+    assert h["gamma"][-1] == pytest.approx(0.05, rel=1e-12)
+    final = run.particles
+    assert final["points"].shape == (36, 3)
+    assert final["stress"].shape == (36, 9)
+    # the homogeneous elastic simple shear of the element test at the same gamma
+    et = geomech.elementtest({"material": geomech.data_path("materials", "elastic_table1.json"),
+                              "loading": [{"path": "simple_shear", "gamma": 0.05,
+                                           "outputs": 5}],
+                              "integrator": {"rtol": 1e-10, "atol": 1e-12}})
+    s_ref = et["sig_xy"][-1]
+    assert abs(h["sig_xy"][-1] - s_ref) <= 1e-6 * abs(s_ref)
+    np.testing.assert_allclose(final["stress"][:, 1], s_ref, rtol=1e-6)  # every particle
+
+
+def test_bad_particle_run_raises_input_error(tmp_path):
+    r = tiny_run()
+    r["method"] = "sphh"
+    with pytest.raises(geomech.InputError) as e:
+        geomech.run_particles(r, out_dir=tmp_path / "p")
+    assert "/method" in str(e.value)
+
+
+def test_report_of_the_tiny_report(tmp_path):
+    rep = geomech.run_report(geomech.data_path("reports", "tiny.json"), tmp_path / "rep")
+    assert rep.exit_code == 0, rep.log
+    assert rep.metrics and rep.markdown
