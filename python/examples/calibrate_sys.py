@@ -19,7 +19,7 @@ import numpy as np
 
 import geomech
 from geomech import studies
-from geomech.calibration import calibrate, sensitivities
+from geomech.calibration import calibrate, identifiability, sensitivities
 
 TRUTH = {"lambda": 0.050, "kappa": 0.012, "M": 1.0, "N": 1.98, "nu": 0.3, "m": 0.06,
          "a": 2.2, "b": 1.0, "c": 1.0, "c_s": 1.0, "b_r": 3.5, "m_b": 0.7}
@@ -62,11 +62,16 @@ def run(quick=False, seed=2026, outputs=40, verbose=True):
         print(fit.report(truth=TRUTH))
         others = {k: v for k, v in TRUTH.items() if k not in fitted}
         t0 = time.perf_counter()
-        sens, sv = sensitivities(lambda x: simulate(x), {**others}, sigma=sigma)
+        sens, sv = sensitivities(simulate, others, sigma=sigma)
         print(f"\nsensitivities at the truth of the parameters not fitted "
               f"(||d r/d ln x||, r in noise units; {time.perf_counter() - t0:.1f} s):")
         for k in sorted(sens, key=sens.get):
             print(f"{k:>8} {sens[k]:10.3g}")
+        print("\nleast identifiable combinations of all 12 parameters at the truth (singular "
+              "value of d r/d ln x; < 1: below the noise):")
+        for sv, direction in identifiability(simulate, TRUTH, sigma=sigma):
+            big = sorted(direction, key=lambda n: -abs(direction[n]))[:4]
+            print(f"  {sv:9.3g}: " + ", ".join(f"{n} {direction[n]:+.2f}" for n in big))
     return fit
 
 

@@ -74,15 +74,35 @@ def _jacobian(f, u, f0, step, pool):
     return np.column_stack(cols)
 
 
-def sensitivities(simulate, params, sigma=1.0, step=1e-4, threads=2):
+def sensitivities(simulate, params, sigma=1.0, step=-1e-4, threads=2):
     """Scaled sensitivities s_j = ||d r / d ln x_j|| (r = simulate / sigma) at `params`
-    (dict) by forward differences, and the singular values of that scaled Jacobian."""
+    (dict) by one-sided differences of relative size |step| (backward by default: parameters
+    often sit at an upper bound, e.g. c_s = 1), and the singular values of that Jacobian."""
     names = list(params)
     x0 = np.array([params[n] for n in names], dtype=float)
     f = lambda u: np.asarray(simulate(dict(zip(names, u * x0))), dtype=float) / sigma
     with ThreadPoolExecutor(threads) as pool:
         J = _jacobian(f, np.ones(len(x0)), f(np.ones(len(x0))), step, pool)
     return dict(zip(names, np.linalg.norm(J, axis=0))), np.linalg.svd(J, compute_uv=False)
+
+
+def identifiability(simulate, params, sigma=1.0, step=-1e-4, threads=2, count=3):
+    """The `count` least identifiable combinations of ln(parameters) at `params`: [(singular
+    value, {name: component})], smallest first, from the SVD of the scaled Jacobian
+    d r / d ln x (r = simulate / sigma). A singular value well below 1 means that moving the
+    parameters along that direction by 100 % changes the curves by less than the noise: the
+    tests cannot identify that combination."""
+    names = list(params)
+    x0 = np.array([params[n] for n in names], dtype=float)
+    f = lambda u: np.asarray(simulate(dict(zip(names, u * x0))), dtype=float) / sigma
+    with ThreadPoolExecutor(threads) as pool:
+        J = _jacobian(f, np.ones(len(x0)), f(np.ones(len(x0))), step, pool)
+    _, sv, Vt = np.linalg.svd(J, full_matrices=False)
+    out = []
+    for k in range(1, min(count, len(sv)) + 1):
+        v = Vt[-k] * np.sign(Vt[-k][np.argmax(np.abs(Vt[-k]))])
+        out.append((float(sv[-k]), {n: float(c) for n, c in zip(names, v)}))
+    return out
 
 
 def calibrate(simulate, observed, params, sigma=1.0, step=1e-4, threads=2, **kwargs):

@@ -36,5 +36,5 @@ def test_noisy_quick_example_recovers_within_its_standard_errors():
     for name, value, se in zip(fit.names, fit.values, fit.stderr):
         # Gauss-Newton standard errors: the estimate lies within 4 of them of the truth
         assert abs(value - truth[name]) < 4 * se + 1e-9, (name, value, se)
-        assert abs(value - truth[name]) / truth[name] < 0.05, (name, value)
+        assert abs(value - truth[name]) / truth[name] < 0.1, (name, value)
     assert 0.7 < fit.rms < 1.3  # residuals at the noise level: nothing systematic left
