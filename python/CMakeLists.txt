@@ -50,11 +50,17 @@ if(GEO_BUILD_TESTS)
     message(FATAL_ERROR "${Python3_EXECUTABLE} cannot import pytest: install python3-pytest "
                         "(cmake/install-deps.sh)")
   endif()
-  add_test(NAME python_geomech
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tests
-           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties(python_geomech PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${GEO_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;OMP_NUM_THREADS=1"
-    TIMEOUT 300)
+  # One ctest test per file (python_elementtest, python_models, ...), so ctest -j runs them side
+  # by side and a failure names the file.
+  file(GLOB _geo_py_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(t ${_geo_py_tests})
+    get_filename_component(name ${t} NAME_WE)
+    string(REPLACE "test_" "python_" name ${name})
+    add_test(NAME ${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(${name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${GEO_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;OMP_NUM_THREADS=1"
+      TIMEOUT 300)
+  endforeach()
 endif()

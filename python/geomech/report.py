@@ -53,5 +53,5 @@ def run_report(report_file, out_dir, overwrite=True, jobs=None, rerun=False, qui
         cmd.append("--rerun")
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode == 1:
-        raise InputError(proc.stderr.strip())
+        raise InputError(proc.stderr.strip().removeprefix("report: "))
     return ReportResult(os.fspath(out_dir), proc)

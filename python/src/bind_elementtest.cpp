@@ -1,10 +1,10 @@
 /// geomech._core: the element test (elementtest/): a case (JSON text or a file) in, the
 /// response columns and the meta.json content out. The case is read by the executable's
 /// reader, so every key the executable knows (and every error it reports) is the same here.
+#include <pybind11/stl.h>
+
 #include <chrono>
 #include <filesystem>
-
-#include <pybind11/stl.h>
 
 #include "bindings.hpp"
 #include "common/error.hpp"
@@ -80,8 +80,8 @@ Outcome run(const std::string& source, const std::string& file, bool from_file,
   o.completed = r.completed();
   if (!o.completed) o.replay = elementtest::replay_json(c, r);
   if (!o.completed)
-    o.failure = file + ": stage " + std::to_string(r.failure->stage) +
-                " failed: " + r.failure->message;
+    o.failure =
+        file + ": stage " + std::to_string(r.failure->stage) + " failed: " + r.failure->message;
   if (!out_dir.empty()) elementtest::write_outputs(c, r, out_dir);
   const auto t3 = Clock::now();
   o.read_s = seconds_between(t0, t1);

@@ -90,8 +90,9 @@ models::AdvanceOptions advance_options(double tolerance, int max_substeps, doubl
 }  // namespace
 
 void bind_models(py::module_& m) {
-  py::class_<State>(m, "State", "State of one material point: stress (3x3, tension positive) "
-                                "and the internal variables (model order).")
+  py::class_<State>(m, "State",
+                    "State of one material point: stress (3x3, tension positive) "
+                    "and the internal variables (model order).")
       .def(py::init([](const py::object& stress, const Eigen::VectorXd& internal) {
              State s;
              s.stress = py_to_mat3(stress, "stress");
@@ -121,21 +122,18 @@ void bind_models(py::module_& m) {
       .def_static("_from_json", &load_material_text, py::arg("text"), py::arg("file"))
       .def_property_readonly("name", [](const PyMaterial& p) { return p.model().name(); })
       .def_property_readonly(
-          "parameters", [](const PyMaterial& p) {
-            return json_to_py(p.model().resolved_parameters());
-          })
-      .def_property_readonly("internal_variables",
-                             [](const PyMaterial& p) {
-                               return variables_py(p.model().internal_variables());
-                             })
+          "parameters",
+          [](const PyMaterial& p) { return json_to_py(p.model().resolved_parameters()); })
+      .def_property_readonly(
+          "internal_variables",
+          [](const PyMaterial& p) { return variables_py(p.model().internal_variables()); })
       .def_property_readonly(
           "output_variables",
           [](const PyMaterial& p) { return variables_py(p.model().output_variables()); })
       .def_property_readonly("tensor_internals",
                              [](const PyMaterial& p) { return p.model().tensor_internals(); })
-      .def_property_readonly("resolved", [](const PyMaterial& p) {
-        return json_to_py(p.material.resolved);
-      })
+      .def_property_readonly("resolved",
+                             [](const PyMaterial& p) { return json_to_py(p.material.resolved); })
       .def_property_readonly("warnings", [](const PyMaterial& p) { return p.material.warnings; })
       .def_property_readonly("initial", [](const PyMaterial& p) { return p.material.initial; })
       .def(
@@ -283,8 +281,8 @@ void bind_models(py::module_& m) {
             pd["name"] = s.name;
             pd["unit"] = s.unit;
             pd["doc"] = s.doc;
-            pd["default"] = s.default_value ? py::object(py::float_(*s.default_value))
-                                            : py::object(py::none());
+            pd["default"] =
+                s.default_value ? py::object(py::float_(*s.default_value)) : py::object(py::none());
             pd["lower"] = s.lower;
             pd["upper"] = s.upper;
             pd["choices"] = s.choices;

@@ -61,8 +61,8 @@ double parse_cell(const char* b, const char* e, std::size_t line) {
   double x = 0.0;
   const auto r = std::from_chars(b, e, x);
   if (r.ec != std::errc() || r.ptr != e)
-    throw std::runtime_error("response table line " + std::to_string(line) +
-                             ": not a number: \"" + std::string(b, e) + "\"");
+    throw std::runtime_error("response table line " + std::to_string(line) + ": not a number: \"" +
+                             std::string(b, e) + "\"");
   return x;
 }
 
@@ -92,8 +92,9 @@ ParsedTable parse_csv(const std::string& text) {
     std::size_t k = 0;
     for (const char* b = p;; ++k) {
       const char* c = std::find(b, eol, ',');
-      if (k >= n) throw std::runtime_error("response table line " + std::to_string(line) +
-                                           ": more cells than columns");
+      if (k >= n)
+        throw std::runtime_error("response table line " + std::to_string(line) +
+                                 ": more cells than columns");
       rowwise.push_back(parse_cell(b, c, line));
       if (c == eol) break;
       b = c + 1;

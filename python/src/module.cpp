@@ -2,7 +2,6 @@
 /// The pure-Python modules in python/geomech/ wrap these functions; every long C++ call
 /// releases the GIL.
 #include <pybind11/pybind11.h>
-
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
@@ -33,10 +32,12 @@ PYBIND11_MODULE(_core, m) {
       io_error(e.what());
     }
   });
-  m.def("build_info", [] { return geo::python::json_to_py(geo::build_info()); },
-        "Program version, git revision, compiler and library versions (as in meta.json).");
-  m.def("conventions", [] { return geo::python::json_to_py(geo::conventions()); },
-        "The project's conventions block (tension positive, axes).");
+  m.def(
+      "build_info", [] { return geo::python::json_to_py(geo::build_info()); },
+      "Program version, git revision, compiler and library versions (as in meta.json).");
+  m.def(
+      "conventions", [] { return geo::python::json_to_py(geo::conventions()); },
+      "The project's conventions block (tension positive, axes).");
   m.def(
       "load_json",
       [](const std::string& file) { return geo::python::json_to_py(geo::load_json_file(file)); },

@@ -1,4 +1,6 @@
 """geomech.run_particles and run_report on tiny runs (a few seconds)."""
+import os
+
 import numpy as np
 import pytest
 
@@ -23,8 +25,9 @@ def test_particle_run_matches_the_element_test(tmp_path):
     h = run.history
     assert h["gamma"][-1] == pytest.approx(0.05, rel=1e-12)
     final = run.particles
-    assert final["points"].shape == (36, 3)
-    assert final["stress"].shape == (36, 9)
+    n = (6 + 2 * 1) ** 2  # 6 x 6 specimen and its one prescribed boundary ring
+    assert final["points"].shape == (n, 3)
+    assert final["stress"].shape == (n, 9)
     # the homogeneous elastic simple shear of the element test at the same gamma
     et = geomech.elementtest({"material": geomech.data_path("materials", "elastic_table1.json"),
                               "loading": [{"path": "simple_shear", "gamma": 0.05,
@@ -43,6 +46,17 @@ def test_bad_particle_run_raises_input_error(tmp_path):
     assert "/method" in str(e.value)
 
 
+def test_bad_report_file_raises_input_error(tmp_path):
+    f = tmp_path / "bad_report.json"
+    f.write_text('{"schema_version": 1, "title": "bad", "runz": []}')
+    with pytest.raises(geomech.InputError) as e:
+        geomech.run_report(f, tmp_path / "rep")
+    assert "bad_report.json" in str(e.value)
+
+
+@pytest.mark.skipif(not os.environ.get("GEO_PYTHON_SLOW_TESTS"),
+                    reason="about 10 s (the report executable is tested by tests/report); "
+                           "set GEO_PYTHON_SLOW_TESTS=1")
 def test_report_of_the_tiny_report(tmp_path):
     rep = geomech.run_report(geomech.data_path("reports", "tiny.json"), tmp_path / "rep")
     assert rep.exit_code == 0, rep.log
