@@ -3,13 +3,15 @@
 
     PYTHONPATH=build/python /usr/bin/python3 python/examples/overhead.py [--repeats 15]
 
-Per repeat (interleaved, the minimum over the repeats is reported):
-  cpp      the C++ work the executable does before writing files: read the case and integrate
-           it (timing read_s + run_s measured inside the C++ call);
+Per repeat (interleaved):
+  cpp      read the case and integrate it (timing read_s + run_s, measured inside the C++
+           call): the executable's work without building meta.json and writing files;
   python   the wall time of geomech.elementtest(...) seen from Python: JSON text of the dict,
-           the same C++ work, meta.json content, the response table as numpy arrays, dicts;
+           the same C++ work, the response table as numpy arrays, the result object (meta.json
+           is built when first read: r.meta, about 0.1 ms more);
   exe      the elementtest executable as a subprocess (process start, writing the files).
-overhead = python / cpp - 1.
+extra = python - cpp of the same call; overhead = extra / cpp, from the minima over the repeats
+(the intrinsic cost; on a loaded machine a call can be descheduled anywhere) and the medians.
 """
 import argparse
 import os
@@ -39,14 +41,17 @@ def main():
         t0 = time.perf_counter()
         subprocess.run([exe, file, "-o", out, "--overwrite", "-q"], check=True)
         exe_t.append(time.perf_counter() - t0)
-    print(f"{len(r)} rows, {len(r.response)} columns, {a.repeats} repeats (minimum of each)")
+    print(f"{len(r)} rows, {len(r.response)} columns, {a.repeats} repeats")
     for kind, v in rows.items():
-        py = min(x[0] for x in v)
-        cpp = min(x[1] for x in v)
+        extra = sorted(x[0] - x[1] for x in v)  # per call: python wall - C++ read+run [s]
+        cpp = sorted(x[1] for x in v)
         conv = min(x[2]["post_s"] + x[2]["convert_s"] for x in v)
-        print(f"{kind:>5} case: python {py * 1e3:8.2f} ms, C++ read+run {cpp * 1e3:8.2f} ms, "
-              f"overhead {100 * (py / cpp - 1):5.1f} % (meta + table + conversion "
-              f"{conv * 1e3:.2f} ms)")
+        med = len(v) // 2
+        print(f"{kind:>5} case: C++ read+run min {cpp[0] * 1e3:.2f} ms, median "
+              f"{cpp[med] * 1e3:.2f} ms; Python's extra per call min {extra[0] * 1e3:.3f} ms, "
+              f"median {extra[med] * 1e3:.3f} ms -> overhead {100 * extra[0] / cpp[0]:.1f} % "
+              f"(minima), {100 * extra[med] / cpp[med]:.1f} % (medians); of it meta + table + "
+              f"conversion in C++ {conv * 1e3:.3f} ms")
     print(f"executable as a subprocess: {min(exe_t) * 1e3:.2f} ms")
 
 

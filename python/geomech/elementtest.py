@@ -13,22 +13,36 @@ class ElementTestResult:
     meta       the meta.json content (dict); meta["status"] is "completed" or "failed"
     completed  False after a numerical breakdown: response then holds the rows computed before
                it, failure says where and why, replay is the replay.json case (a dict)
-    timing     seconds in C++: read_s (case), run_s (integration), post_s (meta, table),
+    timing     seconds in C++: read_s (case), run_s (integration), post_s (table, files),
                convert_s (to Python objects)
     """
 
     def __init__(self, d):
         self.response = d["response"]
-        self.meta = d["meta"]
+        self._record = d["record"]  # meta.json / replay.json built on first use
+        self._meta = self._replay = None
         self.completed = d["completed"]
         self.failure = d["failure"] or None
-        self.replay = d["replay"]
         self.warnings = d["warnings"]
         self.timing = d["timing"]
 
     @property
+    def meta(self):
+        """The meta.json content (a dict, converted from C++ on first access)."""
+        if self._meta is None:
+            self._meta = self._record.meta()
+        return self._meta
+
+    @property
+    def replay(self):
+        """After a breakdown the replay.json case (a dict), else None."""
+        if self._replay is None and not self.completed:
+            self._replay = self._record.replay()
+        return self._replay
+
+    @property
     def status(self):
-        return self.meta["status"]
+        return "completed" if self.completed else "failed"
 
     @property
     def columns(self):
@@ -38,7 +52,7 @@ class ElementTestResult:
         return self.response[column]
 
     def __len__(self):
-        return self.meta["rows"]
+        return len(next(iter(self.response.values()))) if self.response else 0
 
     def dataframe(self):
         """The response as a pandas DataFrame (needs pandas; not a dependency of geomech)."""

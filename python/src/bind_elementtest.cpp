@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
 
 #include "bindings.hpp"
 #include "common/error.hpp"
@@ -39,11 +40,17 @@ ParsedTable table_of(const CsvTable& t) {
   return p;
 }
 
+/// The case and its result, kept for meta.json and replay.json on demand: most studies never
+/// read them, so they are built only when Python asks (ElementTestResult.meta, .replay).
+struct RunRecord {
+  elementtest::Case c;
+  elementtest::RunResult r;
+};
+
 /// What one run hands back to Python (built without the GIL).
 struct Outcome {
   ParsedTable table;
-  Json meta;
-  Json replay;  ///< null unless the run failed
+  std::shared_ptr<const RunRecord> record;
   std::vector<std::string> warnings;
   bool completed = true;
   std::string failure;
@@ -70,19 +77,19 @@ Outcome run(const std::string& source, const std::string& file, bool from_file,
   }
   if (!out_dir.empty()) prepare_output_dir(out_dir, overwrite);
   const auto t1 = Clock::now();
-  const elementtest::RunResult r = elementtest::run_case(c, nullptr);
+  elementtest::RunResult result = elementtest::run_case(c, nullptr);
   const auto t2 = Clock::now();
-  o.meta = elementtest::meta_json(c, r);
-  const auto t_meta = Clock::now();
+  auto record = std::make_shared<RunRecord>(RunRecord{std::move(c), std::move(result)});
+  const elementtest::RunResult& r = record->r;
   o.table = table_of(r.table);
-  o.table_s = seconds_between(t_meta, Clock::now());
-  o.warnings = c.material.warnings;
+  o.table_s = seconds_between(t2, Clock::now());
+  o.warnings = record->c.material.warnings;
   o.completed = r.completed();
-  if (!o.completed) o.replay = elementtest::replay_json(c, r);
   if (!o.completed)
     o.failure =
         file + ": stage " + std::to_string(r.failure->stage) + " failed: " + r.failure->message;
-  if (!out_dir.empty()) elementtest::write_outputs(c, r, out_dir);
+  if (!out_dir.empty()) elementtest::write_outputs(record->c, r, out_dir);
+  o.record = std::move(record);
   const auto t3 = Clock::now();
   o.read_s = seconds_between(t0, t1);
   o.run_s = seconds_between(t1, t2);
@@ -93,6 +100,18 @@ Outcome run(const std::string& source, const std::string& file, bool from_file,
 }  // namespace
 
 void bind_elementtest(py::module_& m) {
+  py::class_<RunRecord, std::shared_ptr<RunRecord>>(
+      m, "RunRecord", "An element-test case and its result, kept in C++.")
+      .def(
+          "meta", [](const RunRecord& x) { return json_to_py(elementtest::meta_json(x.c, x.r)); },
+          "The meta.json content.")
+      .def(
+          "replay",
+          [](const RunRecord& x) {
+            return x.r.completed() ? py::object(py::none())
+                                   : json_to_py(elementtest::replay_json(x.c, x.r));
+          },
+          "replay.json after a breakdown, else None.");
   m.def(
       "run_element_test",
       [](const std::string& source, const std::string& file, bool from_file,
@@ -105,11 +124,11 @@ void bind_elementtest(py::module_& m) {
         const auto t0 = Clock::now();
         py::dict d;
         d["response"] = table_to_py(std::move(o.table));
-        d["meta"] = json_to_py(o.meta);
+        // meta.json and replay.json are built when Python asks (ElementTestResult.meta)
+        d["record"] = std::const_pointer_cast<RunRecord>(o.record);
         d["warnings"] = o.warnings;
         d["completed"] = o.completed;
         d["failure"] = o.failure;
-        d["replay"] = json_to_py(o.replay);
         py::dict timing;
         timing["read_s"] = o.read_s;
         timing["run_s"] = o.run_s;
