@@ -69,6 +69,10 @@ def main():
         print(f"LocalCluster {n} worker(s): study {t3 - t2:.2f} s "
               f"(cluster start {t1 - t0:.2f} s, worker imports {t2 - t1:.2f} s); "
               f"results identical to the loop")
+    t0 = time.perf_counter()
+    again = run_serial(studies.peak_q, points)
+    print(f"serial loop again: {time.perf_counter() - t0:.2f} s")
+    assert again == ref
     print(table(points, ref))
 
 

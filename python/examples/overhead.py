@@ -50,7 +50,7 @@ def main():
         print(f"{kind:>5} case: C++ read+run min {cpp[0] * 1e3:.2f} ms, median "
               f"{cpp[med] * 1e3:.2f} ms; Python's extra per call min {extra[0] * 1e3:.3f} ms, "
               f"median {extra[med] * 1e3:.3f} ms -> overhead {100 * extra[0] / cpp[0]:.1f} % "
-              f"(minima), {100 * extra[med] / cpp[med]:.1f} % (medians); of it meta + table + "
+              f"(minima), {100 * extra[med] / cpp[med]:.1f} % (medians); of it table + "
               f"conversion in C++ {conv * 1e3:.3f} ms")
     print(f"executable as a subprocess: {min(exe_t) * 1e3:.2f} ms")
 

@@ -1,4 +1,4 @@
-"""Shared fixtures of the geomech tests (run by ctest: python_geomech)."""
+"""Shared fixtures of the geomech tests (run by ctest: python_<file>)."""
 import os
 import subprocess
 
