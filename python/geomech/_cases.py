@@ -74,3 +74,15 @@ def source_of(case, base_dir, name):
         raise TypeError("a case is a dict, JSON text or a file path, got " + type(case).__name__)
     base = os.fspath(base_dir) if base_dir is not None else os.getcwd()
     return text, os.path.join(base, name), False
+
+
+def input_error(text):
+    """geomech.InputError from an executable's message "file: /json/path: message" (file and
+    path split off where the text has that form)."""
+    e = _core.InputError(text)
+    parts = text.split(": ", 2)
+    if len(parts) == 3 and parts[1].startswith("/"):
+        e.file, e.path, e.message = parts
+    else:
+        e.file, e.path, e.message = "", "", text
+    return e

@@ -15,7 +15,8 @@ import subprocess
 
 from ._build_paths import BIN_DIR
 from ._cases import to_json_text
-from ._core import InputError, IoError
+from ._cases import input_error
+from ._core import IoError
 
 
 def read_csv(path):
@@ -121,7 +122,7 @@ def run_particles(run, out_dir=None, overwrite=False, quiet=True, base_dir=None,
         if tmp:
             os.unlink(tmp)
     if proc.returncode == 1:
-        raise InputError(proc.stderr.strip().removeprefix("particles: "))
+        raise input_error(proc.stderr.strip().removeprefix("particles: "))
     if proc.returncode == 3:
         raise IoError(proc.stderr.strip().removeprefix("particles: "))
     with open(os.path.join(out_dir, "meta.json")) as f:

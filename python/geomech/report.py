@@ -40,7 +40,7 @@ def run_report(report_file, out_dir, overwrite=True, jobs=None, rerun=False, qui
     """Runs `report REPORT.json -o out_dir` (from the build's bin/ folder) and returns a
     ReportResult. Exit codes as the executable's (0 ok, 1 input, 3 I/O); input errors raise
     geomech.InputError with the executable's message."""
-    from ._core import InputError
+    from ._cases import input_error
     exe = os.path.join(bin_dir or BIN_DIR, "report")
     cmd = [exe, os.fspath(report_file), "-o", os.fspath(out_dir)]
     if overwrite:
@@ -53,5 +53,5 @@ def run_report(report_file, out_dir, overwrite=True, jobs=None, rerun=False, qui
         cmd.append("--rerun")
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode == 1:
-        raise InputError(proc.stderr.strip().removeprefix("report: "))
+        raise input_error(proc.stderr.strip().removeprefix("report: "))
     return ReportResult(os.fspath(out_dir), proc)

@@ -43,7 +43,7 @@ def test_bad_particle_run_raises_input_error(tmp_path):
     r["method"] = "sphh"
     with pytest.raises(geomech.InputError) as e:
         geomech.run_particles(r, out_dir=tmp_path / "p")
-    assert "/method" in str(e.value)
+    assert e.value.path == "/method" and "/method" in str(e.value)
 
 
 def test_bad_report_file_raises_input_error(tmp_path):
