@@ -6,6 +6,8 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "elementtest/driver.hpp"
+#include "elementtest/stage_reader.hpp"
 
 namespace geo::elementtest {
 
@@ -26,23 +28,20 @@ Mat3 read_matrix(ObjectReader& r, const std::string& key) {
   return m;
 }
 
-Stage read_stage(const Json& j, const std::string& path, const std::string& file) {
+Stage read_stage(const Json& j, const std::string& path, const std::string& file,
+                 const std::vector<std::string>& columns) {
   ObjectReader s(j, path, file);
   if (!s.has("path"))
-    s.fail("path",
-           "missing required key (one of: simple_shear, "
-           "triaxial_undrained, triaxial_drained, isotropic)");
+    s.fail(
+        "path", "missing required key (one of: " + [] {
+          std::string n;
+          for (const auto& p : path_names()) n += (n.empty() ? "" : ", ") + p;
+          return n;
+        }() + ")");
   Stage st;
   st.path = path_from_string(s.choice("path", path_names(), ""));
-  const std::string key = control_key(st.path);
-  if (!s.has(key))
-    s.fail(key, "missing required key: a " + to_string(st.path) + " stage names the end value of " +
-                    key);
-  st.end = s.number(key);
-  if (st.path == PathKind::isotropic && !(st.end > 0.0))
-    s.fail(key, "the target p must be > 0 (compression positive), got " + format_double(st.end));
-  if (st.path != PathKind::isotropic && !(std::abs(st.end) < 10.0))
-    s.fail(key, "must lie in (-10, 10), got " + format_double(st.end));
+  // Control keys, cyclic targets, stop conditions, general components: stage_reader.cpp.
+  read_stage_control(s, st, columns, std::filesystem::path(file).parent_path().string());
   st.outputs = s.integer("outputs", 100);
   if (st.outputs < 1 || st.outputs > 10000000)
     s.fail("outputs", "must be an integer in [1, 1e7], got " + std::to_string(st.outputs));
@@ -66,6 +65,8 @@ IntegratorOptions read_integrator(ObjectReader& r) {
     r.fail("max_step_fraction", "must lie in (0, 1]");
   o.max_switches = r.integer("max_switches", o.max_switches);
   if (o.max_switches < 0) r.fail("max_switches", "must be >= 0");
+  o.max_strain = r.number("max_strain", o.max_strain);
+  if (!(o.max_strain > 0.0 && o.max_strain < 100.0)) r.fail("max_strain", "must lie in (0, 100)");
   r.finish();
   return o;
 }
@@ -83,7 +84,8 @@ Json integrator_json(const IntegratorOptions& o) {
           {"atol", o.atol},
           {"max_steps", o.max_steps},
           {"max_step_fraction", o.max_step_fraction},
-          {"max_switches", o.max_switches}};
+          {"max_switches", o.max_switches},
+          {"max_strain", o.max_strain}};
 }
 
 namespace {
@@ -136,7 +138,8 @@ Case read_case(const std::string& file) {
   if (!loading.is_array() || loading.empty())
     r.fail("loading", "expected a non-empty array of stages, got " + json_type_name(loading));
   for (std::size_t i = 0; i < loading.size(); ++i)
-    c.stages.push_back(read_stage(loading[i], "/loading/" + std::to_string(i), file));
+    c.stages.push_back(read_stage(loading[i], "/loading/" + std::to_string(i), file,
+                                  response_header(*c.material.model)));
 
   if (r.has("integrator")) {
     ObjectReader ir = r.object("integrator");
@@ -149,9 +152,7 @@ Case read_case(const std::string& file) {
   r.finish();
 
   Json stages = Json::array();
-  for (const Stage& s : c.stages)
-    stages.push_back(
-        {{"path", to_string(s.path)}, {control_key(s.path), s.end}, {"outputs", s.outputs}});
+  for (const Stage& s : c.stages) stages.push_back(stage_json(s));
   c.resolved = {
       {"schema_version", 1},    {"title", c.title},  {"material", c.material.resolved},
       {"objective_rate", rate}, {"loading", stages}, {"integrator", integrator_json(c.integrator)}};

@@ -12,15 +12,28 @@
 
 #include "common/json_input.hpp"
 #include "elementtest/loading_path.hpp"
+#include "elementtest/stage_spec.hpp"
 #include "models/material.hpp"
 #include "models/objective_rate.hpp"
 
 namespace geo::elementtest {
 
 struct Stage {
+  Stage() = default;
+  Stage(PathKind p, double e, int n) : path(p), end(e), outputs(n) {}
   PathKind path = PathKind::simple_shear;
   double end = 0.0;   ///< absolute end value of the controlled quantity (gamma, eps_a or p)
-  int outputs = 100;  ///< equally spaced output rows in the stage
+  int outputs = 100;  ///< equally spaced output rows in the stage (per half-cycle if cyclic)
+  // Extensions (elementtest/stage_spec.hpp, stage_reader.cpp):
+  std::string control;          ///< control key; empty: control_key(path)
+  std::vector<double> targets;  ///< cyclic stage: the two end values visited in turn
+  int cycles = 0;               ///< cyclic stage: number of cycles (two half-cycles each)
+  StopSpec stop;
+  GeneralSpec general;   ///< path general: per-component control; `end` is the duration
+  std::string lab_data;  ///< measured points to compare with (absolute path), or empty
+  /// The control key in use.
+  const std::string& key() const;
+  bool cyclic() const { return !targets.empty(); }
 };
 
 struct IntegratorOptions {
@@ -29,6 +42,7 @@ struct IntegratorOptions {
   long max_steps = 1000000;  ///< CVodeSetMaxNumSteps per output interval
   double max_step_fraction = 0.02;  ///< largest step as a fraction of the stage length
   int max_switches = 1000;          ///< elastic/plastic switches allowed per stage
+  double max_strain = 1.0;  ///< stress-controlled stages end (exit 2) beyond this log strain
 };
 
 struct Case {

@@ -5,6 +5,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -55,15 +57,25 @@ int rhs_fn(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return -1;
 }
 
-/// Root function: the loading indicator in the current mode.
+/// Root functions: the loading indicator in the current mode (when enabled), then the strain
+/// limit (when enabled).
 int root_fn(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
   Data& d = *static_cast<Data*>(user);
-  d.ode->evaluate(t, N_VGetArrayPointer(y), d.mode, d.ev, false);
-  if (d.ev.status != Status::ok) {
-    d.rhs_message = "loading indicator: " + d.ev.message;
-    return -1;
+  int k = 0;
+  if (d.indicator_root) {
+    d.ode->evaluate(t, N_VGetArrayPointer(y), d.mode, d.ev, false);
+    if (d.ev.status != Status::ok) {
+      d.rhs_message = "loading indicator: " + d.ev.message;
+      return -1;
+    }
+    g[k++] = d.ev.rates.loading_indicator;
   }
-  g[0] = d.ev.rates.loading_indicator;
+  if (d.strain_limit > 0.0) {
+    models::State s;
+    Mat3 F;
+    d.ode->unpack(t, N_VGetArrayPointer(y), s, F);
+    g[k++] = d.strain_limit - max_log_strain(F);
+  }
   return 0;
 }
 
@@ -82,13 +94,22 @@ void error_fn(int, const char*, const char* function, char* msg, void* user) {
 
 }  // namespace
 
+double max_log_strain(const Mat3& F) {
+  const Eigen::SelfAdjointEigenSolver<Mat3> es(F * F.transpose(), Eigen::EigenvaluesOnly);
+  const auto& l = es.eigenvalues();  // squared stretches
+  if (!(l.minCoeff() > 0.0)) return HUGE_VAL;
+  return 0.5 * std::max(std::abs(std::log(l.minCoeff())), std::abs(std::log(l.maxCoeff())));
+}
+
 CvodeStage::CvodeStage(SundialsContext& ctx, const PointOde& ode, const IntegratorOptions& options,
                        const std::vector<double>& atol, double t0, const std::vector<double>& y0,
-                       double t_end, Branch mode, bool roots)
-    : ode_(ode), options_(options), t_(t0), t_end_(t_end), roots_(roots) {
+                       double t_end, Branch mode, bool roots, double strain_limit)
+    : ode_(ode), options_(options), t_(t0), t_end_(t_end), roots_(roots || strain_limit > 0.0) {
   const sunindextype n = ode.size();
   data_.ode = &ode;
   data_.mode = mode;
+  data_.indicator_root = roots;
+  data_.strain_limit = strain_limit;
   y_ = N_VNew_Serial(n, ctx.get());
   atol_ = N_VNew_Serial(n, ctx.get());
   for (sunindextype i = 0; i < n; ++i) {
@@ -108,11 +129,20 @@ CvodeStage::CvodeStage(SundialsContext& ctx, const PointOde& ode, const Integrat
   check(CVodeSetMaxStep(mem_, options.max_step_fraction * (t_end - t0)), "CVodeSetMaxStep");
   check(CVodeSetStopTime(mem_, t_end), "CVodeSetStopTime");
   if (roots_) {
-    check(CVodeRootInit(mem_, 1, root_fn), "CVodeRootInit");
-    int dir = mode == Branch::plastic ? -1 : +1;
-    check(CVodeSetRootDirection(mem_, &dir), "CVodeSetRootDirection");
+    init_roots();
     check(CVodeSetNoInactiveRootWarn(mem_), "CVodeSetNoInactiveRootWarn");
   }
+}
+
+int CvodeStage::n_roots() const {
+  return (data_.indicator_root ? 1 : 0) + (data_.strain_limit > 0.0 ? 1 : 0);
+}
+
+void CvodeStage::init_roots() {
+  check(CVodeRootInit(mem_, n_roots(), root_fn), "CVodeRootInit");
+  int dir[2] = {data_.mode == Branch::plastic ? -1 : +1, -1};
+  if (!data_.indicator_root) dir[0] = -1;  // only the strain limit (falling through 0)
+  check(CVodeSetRootDirection(mem_, dir), "CVodeSetRootDirection");
 }
 
 CvodeStage::~CvodeStage() {
@@ -153,9 +183,7 @@ void CvodeStage::reinit() {
   collect(done_);  // CVodeReInit resets the counters
   check(CVodeReInit(mem_, t_, y_), "CVodeReInit");
   check(CVodeSetStopTime(mem_, t_end_), "CVodeSetStopTime");
-  check(CVodeRootInit(mem_, 1, root_fn), "CVodeRootInit");
-  int dir = data_.mode == Branch::plastic ? -1 : +1;
-  check(CVodeSetRootDirection(mem_, &dir), "CVodeSetRootDirection");
+  init_roots();
 }
 
 bool CvodeStage::advance_to(double tout, std::vector<Switch>& switches) {
@@ -165,6 +193,16 @@ bool CvodeStage::advance_to(double tout, std::vector<Switch>& switches) {
     const int flag = CVode(mem_, tout, y_, &t_, CV_NORMAL);
     if (flag == CV_SUCCESS || flag == CV_TSTOP_RETURN) return true;
     if (flag == CV_ROOT_RETURN) {
+      int found[2] = {0, 0};
+      check(CVodeGetRootInfo(mem_, found), "CVodeGetRootInfo");
+      if (data_.strain_limit > 0.0 && found[n_roots() - 1] != 0) {
+        limit_hit_ = true;
+        message_ = "the strain reached max_strain = " + std::to_string(data_.strain_limit) +
+                   " (largest principal logarithmic strain) before the stress target: the "
+                   "stress-controlled target is probably beyond failure (ill-posed stress "
+                   "control; use strain control to reach failure)";
+        return false;
+      }
       Switch s;
       s.t = t_;
       s.to = data_.mode == Branch::plastic ? Branch::elastic : Branch::plastic;

@@ -51,9 +51,11 @@ struct Switch {
 class CvodeStage {
  public:
   /// y0 and atol have ode.size() entries; `roots` enables the loading-indicator root.
+  /// `strain_limit` > 0 adds a root on the largest principal logarithmic strain |ln stretch|
+  /// reaching it (stress-controlled stages: a target beyond failure ends there, never hangs).
   CvodeStage(SundialsContext& ctx, const PointOde& ode, const IntegratorOptions& options,
              const std::vector<double>& atol, double t0, const std::vector<double>& y0,
-             double t_end, models::Branch mode, bool roots);
+             double t_end, models::Branch mode, bool roots, double strain_limit = 0.0);
   ~CvodeStage();
   CvodeStage(const CvodeStage&) = delete;
   CvodeStage& operator=(const CvodeStage&) = delete;
@@ -66,6 +68,8 @@ class CvodeStage {
   const double* y() const;
   models::Branch mode() const { return data_.mode; }
   const std::string& message() const { return message_; }
+  /// True when advance_to stopped at the strain limit.
+  bool strain_limit_reached() const { return limit_hit_; }
   /// Statistics so far (including segments before each reinitialisation).
   SolverStats stats() const;
 
@@ -73,16 +77,20 @@ class CvodeStage {
   struct CallbackData {
     const PointOde* ode = nullptr;
     models::Branch mode = models::Branch::elastic;
-    Evaluation ev;              ///< work space
-    std::string rhs_message;    ///< last failing RHS evaluation
-    std::string cvode_message;  ///< last CVODE error message
-    bool fatal = false;         ///< the model reported an unrecoverable failure
+    Evaluation ev;                ///< work space
+    std::string rhs_message;      ///< last failing RHS evaluation
+    std::string cvode_message;    ///< last CVODE error message
+    bool fatal = false;           ///< the model reported an unrecoverable failure
+    bool indicator_root = false;  ///< root 0 is the loading indicator
+    double strain_limit = 0.0;    ///< > 0: last root is strain_limit - max |ln stretch|
   };
 
  private:
   void check(int flag, const char* what);
   void collect(SolverStats& into) const;
   void reinit();
+  void init_roots();
+  int n_roots() const;
 
   const PointOde& ode_;
   const IntegratorOptions& options_;
@@ -95,6 +103,10 @@ class CvodeStage {
   CallbackData data_;
   SolverStats done_;  ///< statistics of segments finished by a reinitialisation
   std::string message_;
+  bool limit_hit_ = false;
 };
+
+/// Largest principal logarithmic strain max_i |ln lambda_i| of F (lambda_i its stretches).
+double max_log_strain(const Mat3& F);
 
 }  // namespace geo::elementtest

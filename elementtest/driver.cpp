@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "elementtest/stage_control.hpp"
+
 namespace geo::elementtest {
 
 using models::Branch;
@@ -84,7 +86,8 @@ StartMode choose_start_mode(const PointOde& ode, double t0, const std::vector<do
   return sm;
 }
 
-void add_row(RunResult& r, const PointOde& ode, int stage, double t, const double* y, Branch mode) {
+std::vector<double> add_row(RunResult& r, const PointOde& ode, int stage, double t, const double* y,
+                            Branch mode) {
   const auto t0 = Clock::now();
   Evaluation ev;
   ode.evaluate(t, y, mode, ev);
@@ -113,6 +116,7 @@ void add_row(RunResult& r, const PointOde& ode, int stage, double t, const doubl
   for (double& v : row) v += 0.0;  // -0 -> 0 (e.g. the off-diagonals of -p I)
   r.table.add_row(row);
   r.rows_s += seconds_since(t0);
+  return row;
 }
 
 Failure make_failure(const PointOde& ode, int stage, double t, const double* y, Branch mode,
@@ -150,6 +154,38 @@ std::vector<std::string> response_header(const models::Model& model) {
   return h;
 }
 
+namespace {
+
+/// Component rates of a `general` stage from its targets, at the stage start.
+GeneralRates general_rates(const Stage& st, const Mat3& stress) {
+  GeneralRates g;
+  for (int k = 0; k < 6; ++k) {
+    const ComponentSpec& c = st.general.components[k];
+    const auto [i, j] = component_ij(k);
+    g.stress[k] = c.kind == ComponentSpec::stress || c.kind == ComponentSpec::stress_rate;
+    switch (c.kind) {
+      case ComponentSpec::stress:
+        g.rate[k] = (c.value - stress(i, j)) / st.end;
+        break;
+      case ComponentSpec::strain_increment:
+        g.rate[k] = c.value / st.end;
+        break;
+      default:
+        g.rate[k] = c.value;
+    }
+  }
+  return g;
+}
+
+bool any_stress_control(const Stage& st) {
+  if (st.path != PathKind::general) return is_stress_key(st.key());
+  for (const ComponentSpec& c : st.general.components)
+    if (c.kind == ComponentSpec::stress || c.kind == ComponentSpec::stress_rate) return true;
+  return false;
+}
+
+}  // namespace
+
 RunResult run_case(const Case& c, std::ostream* progress) {
   const auto t_run = Clock::now();
   const models::Model& model = *c.material.model;
@@ -165,81 +201,141 @@ RunResult run_case(const Case& c, std::ostream* progress) {
   for (int k = 0; k < n_stages && !res.failure; ++k) {
     const auto t_stage = Clock::now();
     const Stage& st = c.stages[k];
+    const std::string& key = st.key();
     StageReport rep;
     rep.index = k + 1;
     rep.path = st.path;
+    rep.control = key;
     rep.end = st.end;
     rep.outputs = st.outputs;
-    rep.start = control_value(st.path, state.stress, F);
+    rep.start = control_value(key, state.stress, F);
     rep.t0 = rep.t1 = t;
-    const std::string key = control_key(st.path);
-    const double delta = st.end - rep.start;
-    if (!(std::abs(delta) > 1e-12 * std::max(1.0, std::abs(st.end)))) {
-      rep.skipped = true;
-      res.warnings.push_back("stage " + std::to_string(k + 1) + " skipped: " + key +
-                             " is already at its end value " + format_double(st.end));
+    const bool general = st.path == PathKind::general;
+    const int n_half = st.cyclic() ? 2 * st.cycles : 1;
+    const double strain_limit = any_stress_control(st) ? c.integrator.max_strain : 0.0;
+    CycleTracker tracker(k + 1, st, res.table.header(), models::mean_pressure(state.stress));
+    const bool track = st.cyclic() || st.stop.any();
+    bool stop = false;
+    int skipped_halves = 0;
+    for (int h = 0; h < n_half && !res.failure && !stop; ++h) {
+      const double target = st.cyclic() ? st.targets[h % 2] : st.end;
+      const double start = general ? 0.0 : control_value(key, state.stress, F);
+      const double delta = general ? st.end : target - start;
+      if (!(std::abs(delta) > 1e-12 * std::max(1.0, std::abs(target)))) {
+        if (!st.cyclic()) {
+          rep.skipped = true;
+          res.warnings.push_back("stage " + std::to_string(k + 1) + " skipped: " + key +
+                                 " is already at its end value " + format_double(st.end));
+        }
+        ++skipped_halves;
+        continue;
+      }
+      const double sign = delta > 0.0 ? 1.0 : -1.0, length = std::abs(delta);
+      const double t_half = t;
+      rep.t1 = t + length;
+      ++rep.half_cycles;
+      try {
+        if (general)
+          ode.begin_general(general_rates(st, state.stress), t, F);
+        else
+          ode.begin_stage(st.path, key, sign, t, F);
+        std::vector<double> y0(ode.size());
+        ode.pack(state, F, y0.data());
+        const StartMode sm = choose_start_mode(ode, t, y0, length);
+        if (rep.start_mode.empty()) rep.start_mode = sm.name;
+        if (initial_row) {
+          add_row(res, ode, 0, t, y0.data(), sm.mode);
+          initial_row = false;
+        }
+        if (track) tracker.begin_half(h, t, state.stress, F);
+        if (!sm.ok) {
+          res.failure = make_failure(ode, k + 1, t, y0.data(), Branch::plastic, sm.message);
+        } else {
+          CvodeStage integ(ctx, ode, c.integrator, abs_tolerances(ode, c.integrator.atol, S), t, y0,
+                           t + length, sm.mode, sm.roots, strain_limit);
+          std::vector<Switch> sw;
+          for (int j = 1; j <= st.outputs; ++j) {
+            const double tout = j == st.outputs ? t + length : t + length * j / st.outputs;
+            const std::size_t before = sw.size();
+            const bool ok = integ.advance_to(tout, sw);
+            for (std::size_t i = before; i < sw.size(); ++i) {
+              const Switch& s = sw[i];
+              res.switches.push_back({k + 1, s.t, shear_strain(s.F), axial_strain(s.F),
+                                      models::mean_pressure(s.stress), models::von_mises(s.stress),
+                                      s.indicator, mode_name(s.to), s.stress});
+            }
+            if (!ok) {
+              std::string msg = integ.message();
+              if (strain_limit > 0.0 && !general) {  // stress control: say where and why
+                State s2;
+                Mat3 F2;
+                ode.unpack(integ.t(), integ.y(), s2, F2);
+                msg = key + " = " + format_double(control_value(key, s2.stress, F2)) +
+                      " of target " + format_double(target) + ": " + msg;
+                if (!integ.strain_limit_reached())
+                  msg +=
+                      " (under stress control this means the stiffness for the controlled "
+                      "quantity vanished: the target is probably beyond failure, an ill-posed "
+                      "stress control; use strain control to reach failure)";
+              }
+              res.failure = make_failure(ode, k + 1, integ.t(), integ.y(), integ.mode(), msg);
+              break;
+            }
+            const std::vector<double> row =
+                add_row(res, ode, k + 1, integ.t(), integ.y(), integ.mode());
+            ++rep.rows;
+            if (track) {
+              State s2;
+              Mat3 F2;
+              ode.unpack(integ.t(), integ.y(), s2, F2);
+              const std::string why = tracker.row(integ.t(), s2.stress, F2, row);
+              if (!why.empty()) {
+                stop = true;
+                rep.stopped = true;
+                rep.stop_reason = why;
+                rep.stop_t = integ.t();
+                rep.stop_cycles = (h - skipped_halves + (integ.t() - t_half) / length) /
+                                  (st.cyclic() ? 2.0 : 1.0);
+                break;
+              }
+            }
+          }
+          rep.stats.add(integ.stats());
+          ode.unpack(integ.t(), integ.y(), state, F);
+          t = integ.t();
+          if (stop) rep.t1 = t;
+          if (track && !stop && !res.failure) tracker.end_half(t, state.stress, F);
+        }
+      } catch (const std::exception& e) {
+        if (!res.failure) {
+          Failure f;
+          f.stage = k + 1;
+          f.t = t;
+          f.state = state;
+          f.F = F;
+          f.message = std::string("internal error: ") + e.what();
+          res.failure = f;
+        }
+      }
+    }
+    if (rep.skipped && !st.cyclic()) {  // as before: no progress line for a skipped stage
       res.stages.push_back(rep);
       continue;
     }
-    const double sign = delta > 0.0 ? 1.0 : -1.0, length = std::abs(delta);
-    rep.t1 = t + length;
-    try {
-      ode.begin_stage(st.path, sign, t, F);
-      std::vector<double> y0(ode.size());
-      ode.pack(state, F, y0.data());
-      const StartMode sm = choose_start_mode(ode, t, y0, length);
-      rep.start_mode = sm.name;
-      if (initial_row) {
-        add_row(res, ode, 0, t, y0.data(), sm.mode);
-        initial_row = false;
-      }
-      if (!sm.ok) {
-        res.failure = make_failure(ode, k + 1, t, y0.data(), Branch::plastic, sm.message);
-      } else {
-        CvodeStage integ(ctx, ode, c.integrator, abs_tolerances(ode, c.integrator.atol, S), t, y0,
-                         t + length, sm.mode, sm.roots);
-        std::vector<Switch> sw;
-        for (int j = 1; j <= st.outputs; ++j) {
-          const double tout = j == st.outputs ? t + length : t + length * j / st.outputs;
-          const std::size_t before = sw.size();
-          const bool ok = integ.advance_to(tout, sw);
-          for (std::size_t i = before; i < sw.size(); ++i) {
-            const Switch& s = sw[i];
-            res.switches.push_back({k + 1, s.t, shear_strain(s.F), axial_strain(s.F),
-                                    models::mean_pressure(s.stress), models::von_mises(s.stress),
-                                    s.indicator, mode_name(s.to), s.stress});
-          }
-          if (!ok) {
-            res.failure =
-                make_failure(ode, k + 1, integ.t(), integ.y(), integ.mode(), integ.message());
-            break;
-          }
-          add_row(res, ode, k + 1, integ.t(), integ.y(), integ.mode());
-          ++rep.rows;
-        }
-        rep.stats = integ.stats();
-        ode.unpack(integ.t(), integ.y(), state, F);
-        t = integ.t();
-      }
-    } catch (const std::exception& e) {
-      if (!res.failure) {
-        Failure f;
-        f.stage = k + 1;
-        f.t = t;
-        f.state = state;
-        f.F = F;
-        f.message = std::string("internal error: ") + e.what();
-        res.failure = f;
-      }
-    }
+    if (st.cyclic())
+      res.cycles.insert(res.cycles.end(), tracker.records().begin(), tracker.records().end());
     rep.wall_s = seconds_since(t_stage);
     res.totals.add(rep.stats);
     res.stages.push_back(rep);
     if (progress) {
       *progress << "stage " << k + 1 << "/" << n_stages << " " << to_string(st.path) << ": " << key
-                << " " << format_double(rep.start) << " -> " << format_double(st.end) << ", "
-                << rep.rows << " rows, start " << rep.start_mode << ", " << rep.stats.switches
-                << " switches, " << rep.stats.steps << " steps, " << format_ms(rep.wall_s)
+                << " " << format_double(rep.start) << " -> " << format_double(st.end);
+      if (st.cyclic())
+        *progress << " (cyclic " << format_double(st.targets[0]) << " / "
+                  << format_double(st.targets[1]) << ", " << rep.half_cycles << " half-cycles)";
+      *progress << ", " << rep.rows << " rows, start " << rep.start_mode << ", "
+                << rep.stats.switches << " switches, " << rep.stats.steps << " steps, "
+                << format_ms(rep.wall_s) << (rep.stopped ? ": stopped: " + rep.stop_reason : "")
                 << (res.failure ? ": FAILED: " + res.failure->message : "") << "\n";
     }
   }

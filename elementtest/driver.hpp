@@ -9,6 +9,7 @@
 #include "common/output.hpp"
 #include "elementtest/case_file.hpp"
 #include "elementtest/cvode_stage.hpp"
+#include "elementtest/cycles.hpp"
 
 namespace geo::elementtest {
 
@@ -30,6 +31,13 @@ struct StageReport {
   std::string start_mode;  ///< "elastic", "plastic" or "elastic model"
   SolverStats stats;
   double wall_s = 0.0;
+  // Extensions (cyclic stages, stop conditions):
+  std::string control;       ///< control key
+  int half_cycles = 0;       ///< half-cycles run (1 for a plain stage)
+  bool stopped = false;      ///< a stop condition ended the stage
+  std::string stop_reason;   ///< which one
+  double stop_t = 0.0;       ///< pseudo-time of the stopping row
+  double stop_cycles = 0.0;  ///< cycles at the stop: (completed half-cycles + fraction) / 2
 };
 
 struct Failure {
@@ -49,6 +57,7 @@ struct RunResult {
   std::optional<Failure> failure;
   std::vector<std::string> warnings;
   SolverStats totals;
+  std::vector<CycleRecord> cycles;  ///< cyclic stages, in order (cycles.csv)
   double wall_s = 0.0;  ///< computation (stages and rows), without reading and writing files
   double rows_s = 0.0;  ///< part of wall_s spent evaluating and formatting output rows
   models::State final_state;

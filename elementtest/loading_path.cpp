@@ -8,8 +8,9 @@ namespace geo::elementtest {
 using models::Vec3;
 
 const std::vector<std::string>& path_names() {
-  static const std::vector<std::string> names = {"simple_shear", "triaxial_undrained",
-                                                 "triaxial_drained", "isotropic"};
+  static const std::vector<std::string> names = {
+      "simple_shear", "triaxial_undrained",         "triaxial_drained",         "isotropic",
+      "oedometer",    "simple_shear_constant_load", "plane_strain_compression", "general"};
   return names;
 }
 
@@ -25,12 +26,17 @@ PathKind path_from_string(const std::string& name) {
 std::string control_key(PathKind path) {
   switch (path) {
     case PathKind::simple_shear:
+    case PathKind::simple_shear_constant_load:
       return "gamma";
     case PathKind::triaxial_undrained:
     case PathKind::triaxial_drained:
+    case PathKind::oedometer:
+    case PathKind::plane_strain_compression:
       return "eps_a";
     case PathKind::isotropic:
       return "p";
+    case PathKind::general:
+      return "duration";
   }
   return "";
 }
@@ -42,18 +48,24 @@ double volumetric_strain(const Mat3& F) { return 0.0 - std::log(F.determinant())
 double control_value(PathKind path, const Mat3& stress, const Mat3& F) {
   switch (path) {
     case PathKind::simple_shear:
+    case PathKind::simple_shear_constant_load:
       return shear_strain(F);
     case PathKind::triaxial_undrained:
     case PathKind::triaxial_drained:
+    case PathKind::oedometer:
+    case PathKind::plane_strain_compression:
       return axial_strain(F);
     case PathKind::isotropic:
       return models::mean_pressure(stress);
+    case PathKind::general:
+      return 0.0;  // a general stage runs for its duration
   }
   return 0.0;
 }
 
 bool prescribes_velocity_gradient(PathKind path) {
-  return path == PathKind::simple_shear || path == PathKind::triaxial_undrained;
+  return path == PathKind::simple_shear || path == PathKind::triaxial_undrained ||
+         path == PathKind::oedometer;
 }
 
 Mat3 prescribed_velocity_gradient(PathKind path, double sign, const Mat3& F0) {
@@ -68,6 +80,9 @@ Mat3 prescribed_velocity_gradient(PathKind path, double sign, const Mat3& F0) {
       L(0, 0) = 0.5 * sign;
       L(1, 1) = -sign;
       L(2, 2) = 0.5 * sign;
+      break;
+    case PathKind::oedometer:
+      L(1, 1) = -sign;  // K0: lateral strains zero (elementtest/stage_control.hpp)
       break;
     default:
       throw std::invalid_argument(to_string(path) + " has no prescribed velocity gradient");
@@ -108,6 +123,24 @@ MixedControl mixed_control(PathKind path, double sign) {
         mc.rows.push_back(k);
         mc.target.push_back(k < 3 ? -sign : 0.0);
       }
+      break;
+    }
+    case PathKind::plane_strain_compression: {
+      mc.D0(1, 1) = -sign;  // D_zz = 0 (plane strain), sig_xx held
+      Mat3 bx = Mat3::Zero();
+      bx(0, 0) = 1.0;
+      mc.basis = {bx};
+      mc.rows = {0};
+      mc.target = {0.0};
+      break;
+    }
+    case PathKind::simple_shear_constant_load: {
+      mc.shear_by_F = sign;  // gamma' = F_xy' = L_xy F_yy = sign; sig_yy held by D_yy
+      Mat3 by = Mat3::Zero();
+      by(1, 1) = 1.0;
+      mc.basis = {by};
+      mc.rows = {1};
+      mc.target = {0.0};
       break;
     }
     default:

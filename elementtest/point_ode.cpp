@@ -1,6 +1,7 @@
 #include "elementtest/point_ode.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "common/output.hpp"
@@ -17,17 +18,32 @@ PointOde::PointOde(const models::Model& model, models::RateKind kind)
       n_internal_(static_cast<int>(model.internal_variables().size())) {}
 
 void PointOde::begin_stage(PathKind path, double sign, double t0, const Mat3& F0) {
+  begin_stage(path, control_key(path), sign, t0, F0);
+}
+
+void PointOde::begin_stage(PathKind path, const std::string& key, double sign, double t0,
+                           const Mat3& F0) {
   path_ = path;
   sign_ = sign;
   t0_ = t0;
   F0_ = F0;
-  integrate_F_ = !prescribes_velocity_gradient(path);
+  integrate_F_ = !prescribes_velocity_gradient(path, key);
   if (integrate_F_) {
-    mixed_ = mixed_control(path, sign);
+    mixed_ = mixed_control(path, key, sign);
     L_.setZero();
   } else {
     L_ = prescribed_velocity_gradient(path, sign, F0);
   }
+}
+
+void PointOde::begin_general(const GeneralRates& rates, double t0, const Mat3& F0) {
+  path_ = PathKind::general;
+  sign_ = 1.0;
+  t0_ = t0;
+  F0_ = F0;
+  integrate_F_ = true;
+  mixed_ = mixed_control(rates);
+  L_.setZero();
 }
 
 void PointOde::pack(const models::State& state, const Mat3& F, double* y) const {
@@ -89,11 +105,33 @@ void PointOde::solve_mixed(Evaluation& ev, Branch mode) const {
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd A(n, n);
   Eigen::VectorXd res(n);
+  // Constraint weights (extensions of elementtest/stage_control.hpp); empty: Mandel rows.
+  const bool weighted = !mixed_.weights.empty();
+  std::vector<Vec6> w = mixed_.weights;
+  if (mixed_.eta_row >= 0) {
+    // d eta = (d q_s - eta d p) / p with q_s = (s_xx + s_zz)/2 - s_yy, p = -tr s / 3.
+    const double p = models::mean_pressure(ev.state.stress);
+    if (!(p > 0.0)) {
+      ev.status = Status::reduce_step;
+      ev.message = "eta control needs p' > 0";
+      return;
+    }
+    const double eta = signed_deviator(ev.state.stress) / p;
+    Vec6 g = Vec6::Zero();
+    g << 0.5 + eta / 3.0, -1.0 + eta / 3.0, 0.5 + eta / 3.0, 0.0, 0.0, 0.0;
+    w[mixed_.eta_row] = g / p;
+  }
+  Mat3 D0 = mixed_.D0;
+  if (mixed_.shear_by_F != 0.0) D0(0, 1) = mixed_.shear_by_F / ev.F(1, 1);
+  const bool spin = (D0 - D0.transpose()).cwiseAbs().maxCoeff() > 0.0 ||
+                    std::any_of(mixed_.basis.begin(), mixed_.basis.end(), [](const Mat3& B) {
+                      return (B - B.transpose()).cwiseAbs().maxCoeff() > 0.0;
+                    });
   for (int iter = 0; iter < 8; ++iter) {
-    Mat3 D = mixed_.D0;
+    Mat3 D = D0;
     for (int k = 0; k < n; ++k) D += u(k) * mixed_.basis[k];
-    ev.L = D;
-    ev.status = model_.rate(ev.state, D, mode, ev.rates, true);
+    ev.L = D;  // a velocity gradient (with spin when D0 or the basis are not symmetric)
+    ev.status = model_.rate(ev.state, spin ? models::sym(D) : D, mode, ev.rates, true);
     if (ev.status != Status::ok) {
       ev.message = ev.rates.message;
       return;
@@ -102,16 +140,16 @@ void PointOde::solve_mixed(Evaluation& ev, Branch mode) const {
         models::material_rate(kind_, ev.state.stress, ev.rates.stress_rate, D, ev.F));
     double scale = m.norm();
     for (int r = 0; r < n; ++r) {
-      res(r) = m(mixed_.rows[r]) - mixed_.target[r];
+      res(r) = (weighted ? w[r].dot(m) : m(mixed_.rows[r])) - mixed_.target[r];
       scale += std::abs(mixed_.target[r]);
     }
     if (res.norm() <= 1e-13 * scale) return;  // constraints hold to round-off
     for (int k = 0; k < n; ++k) {
       const Mat3& B = mixed_.basis[k];
       const Vec6 col =
-          ev.rates.tangent * models::to_mandel(B) +
+          ev.rates.tangent * models::to_mandel(spin ? models::sym(B) : B) +
           models::to_mandel(models::material_rate(kind_, ev.state.stress, Mat3::Zero(), B, ev.F));
-      for (int r = 0; r < n; ++r) A(r, k) = col(mixed_.rows[r]);
+      for (int r = 0; r < n; ++r) A(r, k) = weighted ? w[r].dot(col) : col(mixed_.rows[r]);
     }
     Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
     const double rc = lu.rcond();
@@ -128,7 +166,7 @@ void PointOde::solve_mixed(Evaluation& ev, Branch mode) const {
       return;
     }
     // Round-off level: the correction is below 1e-12 of the stretching.
-    if (du.norm() <= 1e-12 * (mixed_.D0.norm() + u.norm())) return;
+    if (du.norm() <= 1e-12 * (D0.norm() + u.norm())) return;
     u += du;
   }
   ev.status = Status::reduce_step;

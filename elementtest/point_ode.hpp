@@ -15,6 +15,7 @@
 #include <string>
 
 #include "elementtest/loading_path.hpp"
+#include "elementtest/stage_control.hpp"
 #include "models/model.hpp"
 #include "models/objective_rate.hpp"
 
@@ -36,6 +37,10 @@ class PointOde {
 
   /// Sets up a stage: path, direction (+1/-1), pseudo-time and F at its start.
   void begin_stage(PathKind path, double sign, double t0, const Mat3& F0);
+  /// Same with a control key of elementtest/stage_control.hpp (strain or stress).
+  void begin_stage(PathKind path, const std::string& key, double sign, double t0, const Mat3& F0);
+  /// A `general` stage with resolved component rates.
+  void begin_general(const GeneralRates& rates, double t0, const Mat3& F0);
 
   int size() const { return 6 + n_internal_ + (integrate_F_ ? 9 : 0); }
   int internal_count() const { return n_internal_; }

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "common/output.hpp"
+#include "elementtest/stage_reader.hpp"
 
 namespace geo::elementtest {
 
@@ -62,7 +63,7 @@ Json meta_json(const Case& c, const RunResult& r) {
     if (vars[i].name == "v0") derived["v0"] = c.initial.internal(static_cast<int>(i));
   Json stages = Json::array();
   for (const StageReport& s : r.stages) {
-    const std::string key = control_key(s.path);
+    const std::string key = s.control.empty() ? control_key(s.path) : s.control;
     stages.push_back({{"stage", s.index},
                       {"path", to_string(s.path)},
                       {"control", key},
@@ -75,6 +76,10 @@ Json meta_json(const Case& c, const RunResult& r) {
                       {"start_mode", s.start_mode},
                       {"solver", stats_json(s.stats)},
                       {"wall_time_s", s.wall_s}});
+    if (s.half_cycles > 1) stages.back()["half_cycles"] = s.half_cycles;
+    if (s.stopped)
+      stages.back()["stop"] = {
+          {"reason", s.stop_reason}, {"pseudo_time", s.stop_t}, {"cycles", s.stop_cycles}};
   }
   Json switches = Json::array();
   for (const SwitchEvent& e : r.switches)
@@ -138,8 +143,7 @@ Json replay_json(const Case& c, const RunResult& r) {
   Json loading = Json::array();
   for (std::size_t k = static_cast<std::size_t>(f.stage - 1); k < c.stages.size(); ++k) {
     const Stage& s = c.stages[k];
-    loading.push_back(
-        {{"path", to_string(s.path)}, {control_key(s.path), s.end}, {"outputs", s.outputs}});
+    loading.push_back(stage_json(s));
   }
   const Json& m = c.material.resolved;
   return {{"schema_version", 1},
@@ -160,6 +164,11 @@ void write_outputs(const Case& c, const RunResult& r, const std::string& dir) {
   namespace fs = std::filesystem;
   const auto path = [&](const char* name) { return (fs::path(dir) / name).string(); };
   r.table.write(path("response.csv"));
+  if (!r.cycles.empty()) {
+    CsvTable cycles(cycles_header());
+    for (const CycleRecord& rec : r.cycles) cycles.add_row(cycle_row(rec));
+    cycles.write(path("cycles.csv"));
+  }
   if (r.failure) atomic_write(path("replay.json"), replay_json(c, r).dump(2) + "\n");
   atomic_write(path("meta.json"), meta_json(c, r).dump(2) + "\n");
 }
