@@ -14,24 +14,26 @@ std::vector<std::string> cycles_header() {
 }
 
 std::vector<double> cycle_row(const CycleRecord& r) {
-  return {static_cast<double>(r.stage),
-          static_cast<double>(r.cycle),
-          r.complete ? 1.0 : 0.0,
-          r.t_end,
-          r.q_max,
-          r.q_min,
-          r.tau_max,
-          r.tau_min,
-          r.eps_a_max,
-          r.eps_a_min,
-          r.gamma_max,
-          r.gamma_min,
-          r.eps_a_max - r.eps_a_min,
-          r.gamma_max - r.gamma_min,
-          r.p_min,
-          r.p_reversal_1,
-          r.p_reversal_2,
-          r.eps_v_end};
+  std::vector<double> row = {static_cast<double>(r.stage),
+                             static_cast<double>(r.cycle),
+                             r.complete ? 1.0 : 0.0,
+                             r.t_end,
+                             r.q_max,
+                             r.q_min,
+                             r.tau_max,
+                             r.tau_min,
+                             r.eps_a_max,
+                             r.eps_a_min,
+                             r.gamma_max,
+                             r.gamma_min,
+                             r.eps_a_max - r.eps_a_min,
+                             r.gamma_max - r.gamma_min,
+                             r.p_min,
+                             r.p_reversal_1,
+                             r.p_reversal_2,
+                             r.eps_v_end};
+  for (double& v : row) v += 0.0;  // -0 -> 0
+  return row;
 }
 
 CycleTracker::CycleTracker(int stage, const Stage& st, const std::vector<std::string>& header,
