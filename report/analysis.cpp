@@ -139,7 +139,12 @@ Analysis analyse(const ReportSpec& spec, const std::map<std::string, RunOutcome>
                                      : c.reference.label;
     a.comparisons.push_back(std::move(cr));
   }
+  a.lab = lab_misfits(spec, outcomes);
   for (const auto& s : spec.studies) {
+    if (s.kind == "liquefaction") {
+      a.liquefaction.push_back(analyse_liquefaction(s, spec, outcomes));
+      continue;
+    }
     StudyResult sr;
     sr.spec = &s;
     const ComparisonResult* comp = a.find(s.comparison);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "report/liquefaction.hpp"
 #include "report/metrics.hpp"
 #include "report/reference.hpp"
 #include "report/report_spec.hpp"
@@ -56,7 +57,9 @@ struct StudyResult {
 
 struct Analysis {
   std::vector<ComparisonResult> comparisons;
-  std::vector<StudyResult> studies;
+  std::vector<StudyResult> studies;              ///< resolution and parameter studies
+  std::vector<LiquefactionResult> liquefaction;  ///< liquefaction studies
+  std::vector<LabMisfit> lab;                    ///< runs with lab_data
   const ComparisonResult* find(const std::string& comparison) const;
 };
 

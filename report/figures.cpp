@@ -281,6 +281,57 @@ std::vector<FigureOutcome> make_figures(const FigureInputs& in, const Log& log) 
       fo.caption +=
           ": (a) τ_xy and q vs γ, (b) stress path q–p', (c) ocr, (d) structure, (e) ζ; element "
           "test as lines, particle runs as markers.";
+    } else if (f.kind == "cyclic_loops" || f.kind == "lab_overlay") {
+      // The runs' own response.csv (and cycles.csv / lab_data), paths relative to out_dir.
+      fig["series"] = Json::array();
+      for (const auto& name : f.params["runs"]) {
+        const std::string run = name.get<std::string>();
+        const auto it = in.outcomes->find(run);
+        Json js = {{"label", in.spec->run(run).label}, {"run", run}};
+        if (it != in.outcomes->end() && it->second.available) {
+          js["csv"] =
+              fs::relative(fs::path(it->second.output_dir) / "response.csv", in.out_dir).string();
+          const Json& l = it->second.meta["input"]["loading"];
+          for (std::size_t k = 0; k < l.size(); ++k) {
+            if (l[k].contains("tau")) js["shear"] = true;
+            if (l[k].contains("lab_data")) {
+              js["lab_data"] = l[k]["lab_data"];
+              js["stage"] = k + 1;
+            }
+          }
+        }
+        fig["series"].push_back(js);
+      }
+      fo.caption = (f.title.empty() ? f.name : f.title) +
+                   (f.kind == "cyclic_loops"
+                        ? ": per run, (a) effective stress path (q or τ against p') and (b) "
+                          "stress-strain loops (q against ε_a, or τ against γ)."
+                        : ": model curves (lines) and the measured points of the run's "
+                          "lab_data file (markers).");
+    } else if (const LiquefactionResult* lr = [&]() -> const LiquefactionResult* {
+                 for (const auto& l : in.analysis->liquefaction)
+                   if (l.spec->name == f.params["study"].get<std::string>()) return &l;
+                 return nullptr;
+               }()) {
+      fig["kind"] = "liquefaction_curves";
+      fig["series"] = Json::array();
+      std::size_t k = 0;
+      for (const auto& ser : lr->series) {
+        Json js = {{"label", ser.label},       {"marker", kMarkers[k++ % kMarkers.size()]},
+                   {"n", Json::array()},       {"csr", Json::array()},
+                   {"reached", Json::array()}, {"test", Json::array()}};
+        for (const auto& p : ser.points) {
+          js["n"].push_back(p.reached ? p.n_cycles : p.cycles_run);
+          js["csr"].push_back(p.csr);
+          js["reached"].push_back(p.reached);
+          js["test"].push_back(p.test);
+        }
+        fig["series"].push_back(js);
+      }
+      fo.caption = lr->spec->title +
+                   ": cyclic stress ratio against the number of cycles to the stop criterion "
+                   "(filled markers; log N); open markers at the right: not reached in the "
+                   "cycles run.";
     } else {  // study
       const std::string sname = f.params["study"].get<std::string>();
       const StudyResult* sr = nullptr;

@@ -253,7 +253,95 @@ def study(fig_spec, dpi):
     return fig
 
 
-KINDS = {"shear_curves": shear_curves, "f11_maps": f11_maps, "sys_panels": sys_panels, "study": study}
+def liquefaction_curves(fig_spec, dpi):
+    """CSR against cycles to the criterion, one curve per series; one panel per test type."""
+    tests = []
+    for s in fig_spec["series"]:
+        for t in s["test"]:
+            if t and t not in tests:
+                tests.append(t)
+    fig, axes = plt.subplots(1, max(1, len(tests)), figsize=(5.5 * max(1, len(tests)), 4.2),
+                             squeeze=False)
+    names = {"triaxial": "cyclic triaxial (DA ε_a)", "simple_shear": "cyclic simple shear (DA γ)"}
+    for ax, test in zip(axes[0], tests):
+        for k, s in enumerate(fig_spec["series"]):
+            colour = COLOURS[k % len(COLOURS)]
+            pts = [(n, c, r) for n, c, r, t in zip(s["n"], s["csr"], s["reached"], s["test"])
+                   if t == test]
+            reached = sorted((n, c) for n, c, r in pts if r)
+            missed = [(n, c) for n, c, r in pts if not r]
+            if reached:
+                ax.plot([p[0] for p in reached], [p[1] for p in reached], color=colour,
+                        marker=s["marker"], markerfacecolor=colour, label=s["label"])
+            if missed:
+                ax.plot([p[0] for p in missed], [p[1] for p in missed], ls="none",
+                        marker=s["marker"], color=colour, markerfacecolor="white",
+                        label=s["label"] + " (not reached)")
+        ax.set_xscale("log")
+        ax.set_xlabel("number of cycles N (-)")
+        ax.set_ylabel("cyclic stress ratio CSR (-)")
+        ax.set_title(names.get(test, test), fontsize=9)
+        ax.grid(True, which="both", lw=0.3, color="0.85")
+        ax.legend(fontsize=7)
+    return fig
+
+
+def cyclic_loops(fig_spec, dpi):
+    series = fig_spec["series"]
+    fig, axes = plt.subplots(len(series), 2, figsize=(10, 3.6 * len(series)), squeeze=False)
+    for i, s in enumerate(series):
+        ax = axes[i]
+        if not s.get("csv"):
+            ax[0].set_title(s["label"] + ": no output", fontsize=9)
+            continue
+        d = read_csv(s["csv"])
+        m = d["stage"] >= 0
+        if s.get("shear"):
+            y, ylabel = d["sig_xy"], "shear stress τ_xy (kPa)"
+            x, xlabel = d["gamma"], GAMMA_LABEL
+        else:
+            # signed deviator q_s = (sig_xx + sig_zz)/2 - sig_yy (compression positive)
+            y, ylabel = 0.5 * (d["sig_xx"] + d["sig_zz"]) - d["sig_yy"], "deviator q (kPa)"
+            x, xlabel = d["eps_a"], "axial strain ε_a (-)"
+        ax[0].plot(d["p"][m], y[m], color="black", lw=0.7)
+        ax[0].set_xlabel("mean effective stress p' (kPa)")
+        ax[0].set_ylabel(ylabel)
+        ax[0].set_title(s["label"] + " — (a) effective stress path", fontsize=9)
+        ax[1].plot(x[m], y[m], color="black", lw=0.7)
+        ax[1].set_xlabel(xlabel)
+        ax[1].set_ylabel(ylabel)
+        ax[1].set_title(s["label"] + " — (b) stress-strain loops", fontsize=9)
+        for a in ax:
+            a.grid(True, lw=0.3, color="0.85")
+    return fig
+
+
+def lab_overlay(fig_spec, dpi):
+    series = [s for s in fig_spec["series"] if s.get("lab_data")]
+    panels = []
+    for s in series:
+        lab = read_csv(s["lab_data"])
+        names = list(lab.keys())
+        for q in names[1:]:
+            panels.append((s, lab, names[0], q))
+    fig, axes = plt.subplots(1, max(1, len(panels)), figsize=(5.0 * max(1, len(panels)), 4.0),
+                             squeeze=False)
+    for ax, (s, lab, xname, q) in zip(axes[0], panels):
+        d = read_csv(s["csv"])
+        m = (d["stage"] == s["stage"]) | (np.arange(len(d["stage"])) == 0)
+        ax.plot(d[xname][m], d[q][m], color="black", lw=1.3, label=s["label"] + " (model)")
+        ax.plot(lab[xname], lab[q], ls="none", marker="o", markerfacecolor="none",
+                color=COLOURS[1], label=os.path.basename(s["lab_data"]))
+        ax.set_xlabel(xname)
+        ax.set_ylabel(q)
+        ax.grid(True, lw=0.3, color="0.85")
+        ax.legend(fontsize=7)
+    return fig
+
+
+KINDS = {"shear_curves": shear_curves, "f11_maps": f11_maps, "sys_panels": sys_panels, "study": study,
+         "liquefaction_curves": liquefaction_curves, "cyclic_loops": cyclic_loops,
+         "lab_overlay": lab_overlay}
 
 
 def main():

@@ -250,7 +250,9 @@ class SpecReader {
       FigureSpec f;
       f.json_path = fr.path();
       if (!fr.has("kind")) fr.fail("kind", "missing required key");
-      f.kind = fr.choice("kind", {"shear_curves", "f11_maps", "sys_panels", "study"}, "");
+      f.kind = fr.choice(
+          "kind",
+          {"shear_curves", "f11_maps", "sys_panels", "study", "cyclic_loops", "lab_overlay"}, "");
       f.name = fr.string("name");
       if (!valid_name(f.name)) fr.fail("name", "names may hold letters, digits, '_', '-', '.'");
       if (!names.insert(f.name).second) fr.fail("name", "duplicate figure name \"" + f.name + "\"");
@@ -306,6 +308,16 @@ class SpecReader {
         }
         f.params["rows"] = out;
         f.params["gamma_max"] = fr.number("gamma_max", 2.5);
+      } else if (f.kind == "cyclic_loops" || f.kind == "lab_overlay") {
+        // cyclic_loops: effective stress path and stress-strain loop of each run (element
+        // tests with a cyclic stage); lab_overlay: a run's lab_data points over its curve.
+        auto runs = string_array(fr, "runs");
+        for (std::size_t k = 0; k < runs.size(); ++k) {
+          need_run(fr, "runs", runs[k], "/" + std::to_string(k));
+          if (spec_.find_run(runs[k])->program != Program::elementtest)
+            fr.fail("runs", "\"" + runs[k] + "\" is not an element-test run");
+        }
+        f.params["runs"] = runs;
       } else {  // study
         f.params["study"] = fr.string("study");
       }
@@ -326,10 +338,15 @@ class SpecReader {
       StudySpec s;
       s.json_path = sr.path();
       if (!sr.has("kind")) sr.fail("kind", "missing required key");
-      s.kind = sr.choice("kind", {"resolution", "parameter"}, "");
+      s.kind = sr.choice("kind", {"resolution", "parameter", "liquefaction"}, "");
       s.name = sr.string("name");
       s.title = sr.string("title", s.name);
       s.description = sr.string("description", "");
+      if (s.kind == "liquefaction") {  // report/liquefaction.hpp: no comparison, cyclic runs
+        read_liquefaction_study(sr, s);
+        spec_.studies.push_back(std::move(s));
+        continue;
+      }
       s.comparison = sr.string("comparison");
       need_comparison(sr, "comparison", s.comparison);
       s.quantities = sr.has("quantities") ? string_array(sr, "quantities")
@@ -368,6 +385,27 @@ class SpecReader {
       spec_.studies.push_back(std::move(s));
     }
     check_figure_studies();
+  }
+
+  /// A liquefaction study: series of element-test runs with a cyclic stage each.
+  void read_liquefaction_study(ObjectReader& sr, StudySpec& s) {
+    const Json& series = sr.value("series");
+    if (!series.is_array() || series.empty()) sr.fail("series", "expected a non-empty array");
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      ObjectReader er(series[k], sr.child_path("series") + "/" + std::to_string(k), file_);
+      StudySeries ss;
+      ss.label = er.string("label");
+      ss.runs = string_array(er, "runs");
+      for (std::size_t m = 0; m < ss.runs.size(); ++m) {
+        need_run(er, "runs", ss.runs[m], "/" + std::to_string(m));
+        if (spec_.find_run(ss.runs[m])->program != Program::elementtest)
+          throw InputError(file_, er.child_path("runs") + "/" + std::to_string(m),
+                           "a liquefaction study takes element-test runs");
+      }
+      er.finish();
+      s.series.push_back(std::move(ss));
+    }
+    sr.finish();
   }
 
   void check_figure_studies() const {

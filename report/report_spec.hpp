@@ -47,7 +47,7 @@ struct ComparisonSpec {
 };
 
 struct FigureSpec {
-  std::string kind;  ///< shear_curves | f11_maps | sys_panels | study
+  std::string kind;  ///< shear_curves | f11_maps | sys_panels | study | cyclic_loops | lab_overlay
   std::string name;  ///< file stem under figures/
   std::string title;
   Json params;                                  ///< validated kind-specific keys
@@ -61,7 +61,7 @@ struct StudySeries {
 };
 
 struct StudySpec {
-  std::string kind;  ///< resolution | parameter
+  std::string kind;  ///< resolution | parameter | liquefaction (report/liquefaction.hpp)
   std::string name, title;
   std::string description;  ///< printed under the study's heading
   std::string comparison;

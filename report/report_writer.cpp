@@ -261,6 +261,39 @@ std::string report_markdown(const ReportContent& c) {
     }
   }
 
+  for (const auto& lr : c.analysis->liquefaction) {
+    const StudySpec& s = *lr.spec;
+    md << "## " << s.title << " (`" << s.name << "`)\n\n";
+    if (!s.description.empty()) md << s.description << "\n\n";
+    md << "CSR = q_a/(2 p'_0) (cyclic triaxial) or τ_a/σ'_v0 (cyclic simple shear); N = cycles "
+          "at which the run's stop condition fired ((completed half-cycles + fraction)/2); "
+          "\"not reached\" gives the cycles run instead. DA max: the largest double amplitude "
+          "of ε_a (triaxial) or γ (simple shear) over a cycle.\n\n"
+          "| series | run | test | CSR | N | DA max in a cycle | min p'/p'_0 | criterion |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    for (const auto& ser : lr.series)
+      for (const auto& p : ser.points)
+        md << "| " << ser.label << " | " << p.run << " | " << p.test << " | " << num(p.csr, 3)
+           << " | "
+           << (p.reached ? num(p.n_cycles, 3) : "not reached (" + num(p.cycles_run, 3) + " cycles)")
+           << " | " << percent(p.da_max) << " | " << num(p.p_min_ratio, 3) << " | "
+           << md_escape(p.criterion) << " |\n";
+    md << "\n";
+  }
+  if (!c.analysis->lab.empty()) {
+    md << "## Lab data against the model\n\nMisfit model − measured on the measured points "
+          "(model interpolated linearly in the file's first column along the stage that names "
+          "the file); units of the quantity.\n\n"
+          "| run | file | x | quantity | points | RMS | max | max / max \\|measured\\| |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    for (const auto& m : c.analysis->lab)
+      md << "| " << m.run << " | " << md_escape(std::filesystem::path(m.file).filename().string())
+         << " | " << m.x << " | " << m.quantity << " | " << m.points << " | " << num(m.rms, 4)
+         << " | " << num(m.max, 4) << " | " << percent(m.scale > 0.0 ? m.max / m.scale : NAN)
+         << " |\n";
+    md << "\n";
+  }
+
   md << "## Figures\n\n";
   for (const auto& f : *c.figures) {
     if (f.written)
