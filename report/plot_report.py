@@ -329,7 +329,7 @@ def lab_overlay(fig_spec, dpi):
     for ax, (s, lab, xname, q) in zip(axes[0], panels):
         d = read_csv(s["csv"])
         m = (d["stage"] == s["stage"]) | (np.arange(len(d["stage"])) == 0)
-        ax.plot(d[xname][m], d[q][m], color="black", lw=1.3, label=s["label"] + " (model)")
+        ax.plot(d[xname][m], d[q][m], color="black", lw=1.3, label=s["label"])
         ax.plot(lab[xname], lab[q], ls="none", marker="o", markerfacecolor="none",
                 color=COLOURS[1], label=os.path.basename(s["lab_data"]))
         ax.set_xlabel(xname)
