@@ -273,9 +273,10 @@ RunResult run_case(const Case& c, std::ostream* progress) {
                 msg = key + " = " + format_double(control_value(key, s2.stress, F2)) +
                       " of target " + format_double(target) + ": " + msg;
                 if (!integ.strain_limit_reached())
-                  msg += " (stress control: if the path was approaching failure, the target "
-                         "is probably beyond it, an ill-posed stress control; use strain control "
-                         "to reach failure)";
+                  msg +=
+                      " (stress control: if the path was approaching failure, the target "
+                      "is probably beyond failure, an ill-posed stress control; use strain control "
+                      "to reach failure)";
               }
               res.failure = make_failure(ode, k + 1, integ.t(), integ.y(), integ.mode(), msg);
               break;
