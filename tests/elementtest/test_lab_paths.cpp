@@ -262,3 +262,20 @@ TEST_CASE("bad control specifications give exit 1 with the JSON path") {
                     {"stop", {{"conditions", {{{"column", "eps_aa"}, {"above", 0.1}}}}}}},
                    {"/loading/0/stop/conditions/0/column", "\"eps_a\""});
 }
+
+TEST_CASE("drained eta and p targets and an oedometer p target reach their states") {
+  const Run run = run_case_json(
+      mcc_case(Json::array({{{"path", "triaxial_drained"}, {"eta", 0.9}, {"outputs", 10}},
+                            {{"path", "triaxial_drained"}, {"p", 150.0}, {"outputs", 10}},
+                            {{"path", "oedometer"}, {"p", 300.0}, {"outputs", 10}}})),
+      "drained_eta_p");
+  const Csv& c = run.csv;
+  REQUIRE(c.rows == 31);
+  // sigma'_r = 100 held: eta = q/(sigma'_r + q/3) gives q = 3 eta sigma'_r/(3 - eta).
+  CHECK(c["q"][10] == Approx(3.0 * 0.9 * kPi / 2.1).epsilon(1e-8));
+  CHECK(c["q"][10] / c["p"][10] == Approx(0.9).epsilon(1e-8));  // nonlinear: solver tolerance
+  CHECK(c["p"][20] == Approx(150.0).epsilon(1e-12));            // linear: round-off
+  CHECK(c["sig_xx"][20] == Approx(-kPi).epsilon(1e-12));
+  CHECK(c["p"][30] == Approx(300.0).epsilon(1e-12));
+  CHECK(c["F_xx"][30] == Approx(c["F_xx"][20]).epsilon(1e-15));  // no lateral strain
+}
