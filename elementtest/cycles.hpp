@@ -1,6 +1,8 @@
 #pragma once
 /// Cyclic stages and stop conditions (elementtest/stage_spec.hpp): per-half-cycle extremes,
 /// the per-cycle records of cycles.csv and the stop test at every output row.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
