@@ -177,14 +177,12 @@ class SpecReader {
     if (run.program == Program::elementtest && run.input.contains("loading") &&
         run.input["loading"].is_array()) {
       const bool loading_set = rr.has("set") && rr.json()["set"].contains("loading");
-      const std::string origin =
-          loading_set || run.base_file.empty() ? file_ : run.base_file;
+      const std::string origin = loading_set || run.base_file.empty() ? file_ : run.base_file;
       for (Json& st : run.input["loading"])
         if (st.is_object() && st.contains("lab_data") && st["lab_data"].is_string())
-          st["lab_data"] =
-              fs::absolute(resolve_relative(origin, st["lab_data"].get<std::string>()))
-                  .lexically_normal()
-                  .string();
+          st["lab_data"] = fs::absolute(resolve_relative(origin, st["lab_data"].get<std::string>()))
+                               .lexically_normal()
+                               .string();
     }
     if (run.program == Program::particles && run.input.contains("method") &&
         run.input["method"].is_string())
