@@ -5,6 +5,7 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "particles/problem/bvp_config.hpp"
 
 namespace geo::particles {
 
@@ -100,6 +101,8 @@ void read_options(ObjectReader& o, RunConfig& c, Json& out) {
 }
 
 }  // namespace
+
+void read_run_options(ObjectReader& o, RunConfig& c, Json& out) { read_options(o, c, out); }
 
 RunConfig parse_run_config(const Json& json, const std::string& file) {
   if (!json.is_object()) throw InputError(file, "/", "expected a JSON object");
@@ -243,6 +246,7 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
 
 RunConfig read_run_config(const std::string& file) {
   const Json j = load_json_file(file);
+  if (j.is_object() && j.contains("bodies")) return problem::parse_bvp_config(j, file);
   return parse_run_config(j, file);
 }
 

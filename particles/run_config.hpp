@@ -1,6 +1,7 @@
 #pragma once
 /// The particle run file of docs/interface.md ("Particle run file"), read and validated.
 /// Every error is an InputError naming the file and the JSON path.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,10 @@
 #include "particles/kernel.hpp"
 
 namespace geo::particles {
+
+namespace problem {
+struct Problem;
+}
 
 enum class Method { sph, ssph };
 
@@ -91,12 +96,19 @@ struct RunConfig {
   std::vector<double> snapshots;
   Options options;
   Json resolved;  ///< the input with defaults filled in (meta.json)
+  /// A boundary-value run file (particles/problem/bvp_config.hpp): the problem it builds.
+  /// Null for the simple-shear specimen (built from `specimen` by problem::simple_shear).
+  std::shared_ptr<const problem::Problem> problem;
 
   double dx() const { return width / nx; }
   double h() const { return h_over_dx * dx(); }
 };
 
-/// Reads and validates a run file. Throws InputError.
+/// Reads `options` (interface.md) into c.options; `out` gets the resolved block.
+void read_run_options(ObjectReader& o, RunConfig& c, Json& out);
+
+/// Reads and validates a run file (a boundary-value file when it has "bodies",
+/// problem/bvp_config.hpp). Throws InputError.
 RunConfig read_run_config(const std::string& file);
 /// The same from parsed JSON (`file` names it in messages and resolves relative paths).
 RunConfig parse_run_config(const Json& json, const std::string& file);

@@ -8,6 +8,7 @@
 
 #include "common/output.hpp"
 #include "common/vtp.hpp"
+#include "particles/problem_runner.hpp"
 #include "particles/simulation.hpp"
 
 #ifdef _OPENMP
@@ -144,6 +145,7 @@ std::vector<std::string> history_columns(const RunConfig& config) {
 }
 
 RunSummary run_particles(const RunConfig& cfg, const std::string& out_dir, bool quiet) {
+  if (cfg.problem) return run_problem(cfg, out_dir, quiet);
   namespace fs = std::filesystem;
   const auto t_start = Clock::now();
 #ifdef _OPENMP

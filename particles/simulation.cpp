@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "models/objective_rate.hpp"
+#include "particles/problem/simple_shear.hpp"
 
 namespace geo::particles {
 
@@ -31,16 +32,26 @@ enum StepStatus : signed char {
 }  // namespace
 
 Simulation::Simulation(const RunConfig& config)
+    : Simulation(config, config.problem ? *config.problem : problem::simple_shear(config)) {}
+
+Simulation::Simulation(const RunConfig& config, problem::Problem pb)
     : cfg_(config),
-      model_(config.material.model),
-      kernel_(config.kernel, config.h()),
-      dx_(config.dx()),
-      rho0_(config.density),
-      rate_(config.shear_rate) {
+      pb_(std::move(pb)),
+      model_(pb_.bodies.at(0).material.model),
+      kernel_(config.kernel, config.h_over_dx * pb_.dx),
+      dx_(pb_.dx),
+      rho0_(pb_.bodies.at(0).density),
+      rate_(pb_.shear_rate) {
   mass_ = rho0_ * dx_ * dx_;  // per unit thickness
   // Plane Green–Naghdi updates with cached polar angles (bit-identical to objective_advance).
-  if (cfg_.rate == models::RateKind::green_naghdi)
-    gn_update_ = std::make_shared<const GreenNaghdiPlaneUpdate>(*model_);
+  for (const auto& b : pb_.bodies) {
+    models_.push_back(b.material.model);
+    gn_updates_.push_back(cfg_.rate == models::RateKind::green_naghdi
+                              ? std::make_shared<const GreenNaghdiPlaneUpdate>(*b.material.model)
+                              : nullptr);
+  }
+  gravity_ = pb_.gravity;
+  has_gravity_ = gravity_.squaredNorm() > 0.0;
   solve_.solver = cfg_.options.solver;
   solve_.ill = cfg_.options.ill_conditioned;
   solve_.fallback_cond = cfg_.options.fallback_cond;
@@ -76,47 +87,62 @@ Simulation::Simulation(const RunConfig& config)
             format_double(cond_[a]) + ", " + std::to_string(nb_count_[a]) +
             " neighbours); the support must contain two particle rows in every direction");
   }
+  setup_dummy_normals();
+  update_dummies(true);
   update_wave_speeds();
 }
 
 void Simulation::setup_particles() {
-  const int nx = cfg_.nx, ny = cfg_.ny, nb = cfg_.boundary_layers;
-  n_free_ = nx * ny;
-  n_total_ = (nx + 2 * nb) * (ny + 2 * nb);
-  n_op_ = cfg_.options.boundary_state == BoundaryState::computed ? n_total_ : n_free_;
-  li_.reserve(n_total_);
-  lj_.reserve(n_total_);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      li_.push_back(i);
-      lj_.push_back(j);
-    }
-  for (int j = -nb; j < ny + nb; ++j)
-    for (int i = -nb; i < nx + nb; ++i) {
-      if (i >= 0 && i < nx && j >= 0 && j < ny) continue;
-      li_.push_back(i);
-      lj_.push_back(j);
-    }
-  const std::size_t n = n_total_;
-  X_.resize(n);
-  Y_.resize(n);
-  for (std::size_t p = 0; p < n; ++p) {
-    // Symmetric about the centre: X(i) = -X(nx - 1 - i) exactly.
-    X_[p] = (2 * li_[p] + 1 - nx) * (0.5 * dx_);
-    Y_[p] = (2 * lj_[p] + 1 - ny) * (0.5 * dx_);
+  const problem::Particles& P = pb_.particles;
+  n_total_ = static_cast<int>(P.size());
+  n_free_ = 0;
+  n_dummy_end_ = 0;
+  for (int p = 0; p < n_total_; ++p) {
+    if (P.kind[p] == problem::Kind::body) n_free_ = p + 1;
+    const int g = P.group[p];
+    if (g >= 0 && pb_.groups[g].stress == problem::GroupStress::dummy) n_dummy_end_ = p + 1;
   }
+  n_dummy_end_ = std::max(n_dummy_end_, n_free_);
+  n_op_ = cfg_.options.boundary_state == BoundaryState::computed ? n_total_ : n_dummy_end_;
+  li_ = P.li;
+  lj_ = P.lj;
+  kind_ = P.kind;
+  body_ = P.body;
+  group_ = P.group;
+  m_ = P.mass;
+  rho0p_ = P.rho0;
+  mat_.resize(n_total_);
+  for (int p = 0; p < n_total_; ++p) {
+    const int g = group_[p];
+    mat_[p] = body_[p] >= 0 ? body_[p]
+                            : (g >= 0 && pb_.groups[g].material_body >= 0 ? pb_.groups[g].material_body
+                                                                          : 0);
+  }
+  normal_.assign(n_total_, Vec2::Zero());
+  const std::size_t n = n_total_;
+  X_ = P.X;
+  Y_ = P.Y;
   x_ = X_;
   y_ = Y_;
   vx_.resize(n);
   vy_.assign(n, 0.0);
   for (std::size_t p = 0; p < n; ++p) vx_[p] = rate_ * Y_[p];  // homogeneous field
+  for (std::size_t p = n_free_; p < n; ++p) {
+    const problem::Group& g = pb_.groups[group_[p]];
+    const double dX = X_[p] - g.x0(0), dY = Y_[p] - g.x0(1);
+    vx_[p] = g.v0(0) + (g.L(0, 0) * dX + g.L(0, 1) * dY);
+    vy_[p] = g.v0(1) + (g.L(1, 0) * dX + g.L(1, 1) * dY);
+  }
   ax_.assign(n, 0.0);
   ay_.assign(n, 0.0);
-  rho_.assign(n, rho0_);
-  rho_next_.assign(n, rho0_);
+  rho_ = rho0p_;
+  rho_next_ = rho0p_;
   c_.assign(n, 0.0);
-  state_.assign(n, cfg_.material.initial);
-  bstate_ = cfg_.material.initial;
+  state_ = P.initial;
+  bstates_.clear();
+  for (const auto& g : pb_.groups)
+    bstates_.push_back(g.material_body >= 0 ? pb_.bodies[g.material_body].material.initial
+                                            : models::State{});
   F_.assign(n, Mat2::Identity());
   F_new_ = F_;
   theta_.assign(n, polar_angle(Mat2::Identity()));
@@ -155,7 +181,7 @@ void Simulation::build_operators(const std::vector<double>& px, const std::vecto
   // Volumes m/rho_b, one division per particle instead of one per pair.
   vol_.resize(n_total_);
 #pragma omp parallel for if (parallel_) schedule(static)
-  for (int b = 0; b < n_total_; ++b) vol_[b] = mass_ / (reference_volumes ? rho0_ : rho_[b]);
+  for (int b = 0; b < n_total_; ++b) vol_[b] = m_[b] / (reference_volumes ? rho0p_[b] : rho_[b]);
   const double* vol = vol_.data();
   const int* sidx = cells_.sorted_index();
   const double* sx = cells_.sorted_x();
@@ -205,6 +231,18 @@ void Simulation::build_operators(const std::vector<double>& px, const std::vecto
         const double* ry = cry.data();
         double* g0 = gx.data() + off;
         double* g1 = gy.data() + off;
+        if (a >= n_free_ && a < n_dummy_end_) {
+          // Dummy particle: Shepard weights V_b W_ab only (update_dummies).
+          for (int k = 0; k < n; ++k) {
+            idx[k] = cidx[k];
+            w[k] = vol[cidx[k]] * kernel_.value_branchless(std::sqrt(cr2[k]));
+            g0[k] = 0.0;
+            g1[k] = 0.0;
+          }
+          cond_[a] = kNaN;
+          mode_[a] = kSolveSecondOrder;
+          continue;
+        }
         const bool sph = !ssph && a < n_free_;
         if (sph) {
           // SPH: G_ab = V_b grad_a W_ab = -V_b W'(r) (x_b - x_a)/r (Liu & Liu 2003).
@@ -334,12 +372,6 @@ void Simulation::rebuild_operators() {
   for (int p = 0; p < n_total_; ++p) theta_[p] = polar_angle(F_[p]);
 }
 
-Mat2 Simulation::homogeneous_F(double gamma) const {
-  Mat2 F = Mat2::Identity();
-  F(0, 1) = gamma;
-  return F;
-}
-
 bool Simulation::deformation_gradient(int a, Mat2& f) const {
   const std::size_t off = static_cast<std::size_t>(a) * stride_;
   if (cfg_.options.f_operator == FOperator::eq11) {
@@ -370,6 +402,7 @@ bool Simulation::deformation_gradient(int a, Mat2& f) const {
 void Simulation::compute_F(std::vector<Mat2>& F) {
 #pragma omp parallel for if (parallel_) schedule(static)
   for (int a = 0; a < n_op_; ++a) {
+    if (a >= n_free_ && a < n_dummy_end_) continue;  // dummy particles: F = I
     Mat2 f;
     if (deformation_gradient(a, f))
       F[a] = f;
@@ -399,7 +432,8 @@ Mat2 Simulation::velocity_gradient(int a) const {
   return L / rho_[a];
 }
 
-Vec2 Simulation::acceleration(int a) const {
+template <bool kOnly>
+Vec2 Simulation::acceleration(int a, int only) const {
   const bool sum_form = cfg_.options.divergence == DivergenceForm::sum;
   const double alpha = cfg_.options.av_alpha, beta = cfg_.options.av_beta;
   const bool av = alpha > 0.0 || beta > 0.0;
@@ -415,6 +449,8 @@ Vec2 Simulation::acceleration(int a) const {
     const double cxx = sxx_[a] * ia2, cyy = syy_[a] * ia2, cxy = sxy_[a] * ia2;
     for (int k = 0; k < nb_count_[a]; ++k) {
       const int b = nb_idx_[off + k];
+      if constexpr (kOnly)
+        if (group_[b] != only) continue;
       const double rb = rho_[b], ib = 1.0 / rb;
       const double txx = rb * cxx + sxx_[b] * ib, tyy = rb * cyy + syy_[b] * ib;
       const double txy = rb * cxy + sxy_[b] * ib;
@@ -426,6 +462,8 @@ Vec2 Simulation::acceleration(int a) const {
     // Difference form: a_a = (1/rho_a) sum_b (sig_b - sig_a) . G_ab (zero for uniform sig).
     for (int k = 0; k < nb_count_[a]; ++k) {
       const int b = nb_idx_[off + k];
+      if constexpr (kOnly)
+        if (group_[b] != only) continue;
       const double gx = nb_gx_[off + k], gy = nb_gy_[off + k];
       const double dxy = sxy_[b] - sxy_[a];
       axa += (sxx_[b] - sxx_[a]) * gx + dxy * gy;
@@ -438,6 +476,8 @@ Vec2 Simulation::acceleration(int a) const {
     // Monaghan (1992) artificial viscosity Pi_ab, added as -sum_b rho_b Pi_ab G_ab.
     for (int k = 0; k < nb_count_[a]; ++k) {
       const int b = nb_idx_[off + k];
+      if constexpr (kOnly)
+        if (group_[b] != only) continue;
       const double xab = x_[a] - x_[b], yab = y_[a] - y_[b];
       const double vr = (vx_[a] - vx_[b]) * xab + (vy_[a] - vy_[b]) * yab;
       if (vr >= 0.0) continue;
@@ -454,6 +494,8 @@ Vec2 Simulation::acceleration(int a) const {
     double fx = 0.0, fy = 0.0;
     for (int k = 0; k < nb_count_[a]; ++k) {
       const int b = nb_idx_[off + k];
+      if constexpr (kOnly)
+        if (group_[b] != only) continue;
       const double Xab = X_[b] - X_[a], Yab = Y_[b] - Y_[a];
       const Mat2 Fm = 0.5 * (F_[a] + F_[b]);
       const double ex = x_[b] - x_[a] - (Fm(0, 0) * Xab + Fm(0, 1) * Yab);
@@ -466,6 +508,12 @@ Vec2 Simulation::acceleration(int a) const {
     // f_a / m_a with V_a / m_a = 1 / rho_a
     axa += chg * fx / ra;
     aya += chg * fy / ra;
+  }
+  if constexpr (!kOnly) {
+    if (has_gravity_) {
+      axa += gravity_(0);
+      aya += gravity_(1);
+    }
   }
   return Vec2(axa, aya);
 }
@@ -482,7 +530,7 @@ void Simulation::compute_accelerations() {
 void Simulation::update_wave_speeds() {
   signal_speed_valid_ = false;
 #pragma omp parallel for if (parallel_) schedule(static)
-  for (int p = 0; p < n_total_; ++p) c_[p] = model_->wave_speed(state_[p], rho_[p]);
+  for (int p = 0; p < n_total_; ++p) c_[p] = models_[mat_[p]]->wave_speed(state_[p], rho_[p]);
 }
 
 double Simulation::stable_dt() const {
@@ -502,6 +550,10 @@ double Simulation::stable_dt() const {
     const double h = kernel_.h();
     dt = std::min(dt, cfg_.cfl * rho_min * h * h / (2.0 * cfg_.options.viscosity));
   }
+  // Gravity: dt <= 0.25 sqrt(h/|g|) (docs/particles.md §6, force criterion); explicit
+  // viscous damping: dt <= 1/alpha (the damped kick is stable for alpha dt < 2).
+  if (has_gravity_) dt = std::min(dt, 0.25 * std::sqrt(kernel_.h() / gravity_.norm()));
+  if (pb_.damping.alpha > 0.0 && time_ < pb_.damping.until) dt = std::min(dt, 1.0 / pb_.damping.alpha);
   if (cfg_.max_dt > 0.0) dt = std::min(dt, cfg_.max_dt);
   return dt;
 }
@@ -537,11 +589,194 @@ void Simulation::fail(int particle, const std::string& reason) {
   breakdown_.happened = true;
   breakdown_.particle = particle;
   std::string where;
-  if (particle >= 0)
-    where = " at " + std::string(particle < n_free_ ? "free" : "prescribed") + " particle (" +
-            std::to_string(li_[particle]) + ", " + std::to_string(lj_[particle]) + ")";
-  breakdown_.reason =
-      reason + where + ", gamma = " + format_double(gamma_) + ", step " + std::to_string(steps_);
+  if (particle >= 0) {
+    std::string what = particle < n_free_ ? "free" : "prescribed";
+    if (!pb_.simple_shear)
+      what = particle < n_free_ ? "body '" + pb_.bodies[body_[particle]].name + "'"
+                                : "group '" + pb_.groups[group_[particle]].name + "'";
+    where = " at " + what + " particle (" + std::to_string(li_[particle]) + ", " +
+            std::to_string(lj_[particle]) + ")";
+  }
+  if (pb_.simple_shear)
+    breakdown_.reason =
+        reason + where + ", gamma = " + format_double(gamma_) + ", step " + std::to_string(steps_);
+  else
+    breakdown_.reason =
+        reason + where + ", t = " + format_double(time_) + ", step " + std::to_string(steps_);
+}
+
+void Simulation::setup_dummy_normals() {
+  // One unit normal per group (walls are flat): the direction from the group's dummy
+  // particles to the volume-weighted centre of their body neighbours, summed over the group
+  // (for a rectangular wall: the normal of the face that the body touches; a per-particle
+  // normal would turn diagonal at corners and mirror the wrong shear stress there).
+  std::vector<Vec2> sum(pb_.groups.size(), Vec2::Zero());
+  for (int w = n_free_; w < n_dummy_end_; ++w) {
+    const std::size_t off = static_cast<std::size_t>(w) * stride_;
+    for (int k = 0; k < nb_count_[w]; ++k) {
+      const int b = nb_idx_[off + k];
+      if (b >= n_free_) continue;
+      sum[group_[w]] += nb_w_[off + k] * Vec2(X_[b] - X_[w], Y_[b] - Y_[w]);
+    }
+  }
+  for (auto& v : sum) {
+    const double n = v.norm();
+    v = n > 0.0 ? Vec2(v / n) : Vec2(Vec2::Zero());
+  }
+  for (int w = n_free_; w < n_dummy_end_; ++w) normal_[w] = sum[group_[w]];
+}
+
+void Simulation::update_dummies(bool stress) {
+  // Dummy particles after Adami, Hu & Adams (2012, JCP 231:7057), Eqs. (22)-(23) for the
+  // velocity and Eq. (27) for the pressure, here applied to the stress tensor: Shepard
+  // averages over the body neighbours b (weights V_b W_wb),
+  //   v~ = sum v_b w / sum w,  sig~ = [sum sig_b w - (g - a_w) . sum rho_b (x_w - x_b) w I] / sum w
+  // (tension positive, so the hydrostatic term makes a dummy below the body more compressive;
+  // a_w = 0: walls are fixed and prescribed groups move at constant velocity). Then, in the
+  // dummy's frame (n into the body, t = (-n_y, n_x)):
+  //   no_slip   v_w = 2 v_wall - v~,                    sig_nt = sig~_nt
+  //   free_slip v_w = v~ + 2 ((v_wall - v~) . n) n,    sig_nt = -sig~_nt (mirrored: no shear
+  //             traction at the face, Bui et al. 2008 style)
+  //   friction  no_slip while |sig~_nt| <= mu max(-sig~_nn, 0), else free_slip velocity and
+  //             sig_nt = 2 sign(sig~_nt) mu |sig~_nn| - sig~_nt (face mean = the Coulomb limit).
+#pragma omp parallel for if (parallel_) schedule(static)
+  for (int w = n_free_; w < n_dummy_end_; ++w) {
+    const problem::Group& g = pb_.groups[group_[w]];
+    const std::size_t off = static_cast<std::size_t>(w) * stride_;
+    double sw = 0.0, svx = 0.0, svy = 0.0, sxx = 0.0, syy = 0.0, szz = 0.0, sxy = 0.0;
+    double srx = 0.0, sry = 0.0;
+    for (int k = 0; k < nb_count_[w]; ++k) {
+      const int b = nb_idx_[off + k];
+      if (b >= n_free_) continue;
+      const double wk = nb_w_[off + k];
+      sw += wk;
+      svx += wk * vx_[b];
+      svy += wk * vy_[b];
+      const models::Mat3& sb = state_[b].stress;
+      sxx += wk * sb(0, 0);
+      syy += wk * sb(1, 1);
+      szz += wk * sb(2, 2);
+      sxy += wk * sb(0, 1);
+      srx += wk * rho_[b] * (x_[w] - x_[b]);
+      sry += wk * rho_[b] * (y_[w] - y_[b]);
+    }
+    const double dX = X_[w] - g.x0(0), dY = Y_[w] - g.x0(1);
+    const Vec2 vwall(g.v0(0) + (g.L(0, 0) * dX + g.L(0, 1) * dY),
+                     g.v0(1) + (g.L(1, 0) * dX + g.L(1, 1) * dY));
+    if (!(sw > 0.0)) {
+      if (stress) {
+        state_[w].stress.setZero();
+        refresh_momentum_stress(w);
+      }
+      continue;
+    }
+    const Vec2 vt(svx / sw, svy / sw);
+    double hyd = (gravity_(0) * srx + gravity_(1) * sry) / sw;
+    Mat2 S;
+    S << sxx / sw - hyd, sxy / sw, sxy / sw, syy / sw - hyd;
+    double szz_w = szz / sw - hyd;
+    if (stress) {
+      // First-order extrapolation where the body neighbours allow it (Feng et al. 2021,
+      // first-order boundary): the weighted least-squares fit sig_b ~ c + G . (x_b - x_w)
+      // gives sig_w = c, exact for a linear stress field (the geostatic state) for any K0.
+      // Used when the fit is well conditioned and its weights stay bounded (sum |omega_b|
+      // <= 3); otherwise the zeroth-order Shepard + hydrostatic value above is kept.
+      const double h = kernel_.h();
+      Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+      for (int k = 0; k < nb_count_[w]; ++k) {
+        const int b = nb_idx_[off + k];
+        if (b >= n_free_) continue;
+        const Eigen::Vector3d pk(1.0, (x_[b] - x_[w]) / h, (y_[b] - y_[w]) / h);
+        A += nb_w_[off + k] * pk * pk.transpose();
+      }
+      const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+      const double amax = A.cwiseAbs().maxCoeff();
+      if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-6 && amax > 0) {
+        const Eigen::Vector3d e = ldlt.solve(Eigen::Vector3d::UnitX());
+        double fxx = 0.0, fyy = 0.0, fzz = 0.0, fxy = 0.0, wabs = 0.0;
+        for (int k = 0; k < nb_count_[w]; ++k) {
+          const int b = nb_idx_[off + k];
+          if (b >= n_free_) continue;
+          const Eigen::Vector3d pk(1.0, (x_[b] - x_[w]) / h, (y_[b] - y_[w]) / h);
+          const double om = nb_w_[off + k] * pk.dot(e);
+          wabs += std::abs(om);
+          const models::Mat3& sb = state_[b].stress;
+          fxx += om * sb(0, 0);
+          fyy += om * sb(1, 1);
+          fzz += om * sb(2, 2);
+          fxy += om * sb(0, 1);
+        }
+        if (wabs <= 3.0) {
+          S << fxx, fxy, fxy, fyy;
+          szz_w = fzz;
+        }
+      }
+    }
+    const Vec2 n = normal_[w], t(-n(1), n(0));
+    const double snn = n.dot(S * n), stt = t.dot(S * t), snt = n.dot(S * t);
+    bool slip = g.contact == problem::Contact::free_slip;
+    double snt_w = slip ? -snt : snt;
+    if (g.contact == problem::Contact::friction) {
+      const double limit = g.friction * std::max(-snn, 0.0);
+      if (std::abs(snt) > limit) {
+        slip = true;
+        snt_w = 2.0 * std::copysign(limit, snt) - snt;
+      }
+    }
+    const Vec2 v = slip ? Vec2(vt + 2.0 * (vwall - vt).dot(n) * n) : Vec2(2.0 * vwall - vt);
+    vx_[w] = v(0);
+    vy_[w] = v(1);
+    if (!stress) continue;
+    const Mat2 Sw = snn * n * n.transpose() + stt * t * t.transpose() +
+                    snt_w * (n * t.transpose() + t * n.transpose());
+    models::Mat3& s = state_[w].stress;
+    s.setZero();
+    s(0, 0) = Sw(0, 0);
+    s(1, 1) = Sw(1, 1);
+    s(0, 1) = s(1, 0) = Sw(0, 1);
+    s(2, 2) = szz_w;
+    refresh_momentum_stress(w);
+  }
+}
+
+void Simulation::release_groups(double t) {
+  // Released groups are the last particles (problem order): shrink the active range.
+  int n = n_total_;
+  while (n > n_free_ && pb_.groups[group_[n - 1]].release_time <= t) --n;
+  if (n == n_total_) return;
+  n_total_ = n;
+  n_op_ = std::min(n_op_, n_total_);
+  n_dummy_end_ = std::min(n_dummy_end_, n_total_);
+  signal_speed_valid_ = false;
+  build_operators(x_, y_, false, nb_gx_, nb_gy_);
+}
+
+std::vector<Vec2> Simulation::group_forces() const {
+  std::vector<Vec2> f(pb_.groups.size(), Vec2::Zero());
+  std::vector<char> present(pb_.groups.size());
+  for (int a = 0; a < n_free_; ++a) {
+    const std::size_t off = static_cast<std::size_t>(a) * stride_;
+    std::fill(present.begin(), present.end(), 0);
+    for (int k = 0; k < nb_count_[a]; ++k) {
+      const int g = group_[nb_idx_[off + k]];
+      if (g >= 0) present[g] = 1;
+    }
+    for (std::size_t g = 0; g < present.size(); ++g)
+      if (present[g]) f[g] -= m_[a] * acceleration<true>(a, static_cast<int>(g));
+  }
+  return f;
+}
+
+double Simulation::potential_energy() const {
+  double e = 0.0;
+  for (int a = 0; a < n_free_; ++a) e -= m_[a] * (gravity_(0) * x_[a] + gravity_(1) * y_[a]);
+  return e;
+}
+
+double Simulation::max_body_speed() const {
+  double m = 0.0;
+  for (int a = 0; a < n_free_; ++a) m = std::max(m, std::hypot(vx_[a], vy_[a]));
+  return m;
 }
 
 bool Simulation::step(double dt) { return advance(dt, time_ + dt); }
@@ -550,6 +785,8 @@ bool Simulation::step_to(double t_new) { return advance(t_new - time_, t_new); }
 
 bool Simulation::advance(double dt, double t1) {
   if (breakdown_.happened) return false;
+  if (n_total_ > n_free_ && pb_.groups[group_[n_total_ - 1]].release_time <= time_)
+    release_groups(time_);
   const bool reference = cfg_.options.configuration == Configuration::reference;
   const double gamma1 = rate_ * t1;
   const double kick = steps_ == 0 ? 0.5 * dt : 0.5 * (dt_prev_ + dt);
@@ -557,12 +794,19 @@ bool Simulation::advance(double dt, double t1) {
 
   // 1-2. accelerations at x^n, kick. Without artificial viscosity an acceleration reads no
   // velocity, so each particle is kicked as soon as its acceleration is known.
+  // Mass-proportional viscous damping -alpha v (explicit, on v^{n-1/2}).
+  const double damp = time_ < pb_.damping.until ? pb_.damping.alpha : 0.0;
   if (cfg_.options.av_alpha > 0.0 || cfg_.options.av_beta > 0.0) {
     compute_accelerations();
 #pragma omp parallel for if (parallel_) schedule(static)
     for (int a = 0; a < n_free_; ++a) {
-      vx_[a] += kick * ax_[a];
-      vy_[a] += kick * ay_[a];
+      if (damp > 0.0) {
+        vx_[a] += kick * (ax_[a] - damp * vx_[a]);
+        vy_[a] += kick * (ay_[a] - damp * vy_[a]);
+      } else {
+        vx_[a] += kick * ax_[a];
+        vy_[a] += kick * ay_[a];
+      }
     }
   } else {
 #pragma omp parallel for if (parallel_) schedule(static)
@@ -570,15 +814,25 @@ bool Simulation::advance(double dt, double t1) {
       const Vec2 acc = acceleration(a);
       ax_[a] = acc(0);
       ay_[a] = acc(1);
-      vx_[a] += kick * ax_[a];
-      vy_[a] += kick * ay_[a];
+      if (damp > 0.0) {
+        vx_[a] += kick * (ax_[a] - damp * vx_[a]);
+        vy_[a] += kick * (ay_[a] - damp * vy_[a]);
+      } else {
+        vx_[a] += kick * ax_[a];
+        vy_[a] += kick * ay_[a];
+      }
     }
   }
   signal_speed_valid_ = false;
+  // Prescribed and wall particles: v = v0 + L (X - x0) (zero for walls); dummy particles
+  // then get their mirrored velocity from the body at x^n.
   for (int p = n_free_; p < n_total_; ++p) {
-    vx_[p] = rate_ * Y_[p];
-    vy_[p] = 0.0;
+    const problem::Group& g = pb_.groups[group_[p]];
+    const double dX = X_[p] - g.x0(0), dY = Y_[p] - g.x0(1);
+    vx_[p] = g.v0(0) + (g.L(0, 0) * dX + g.L(0, 1) * dY);
+    vy_[p] = g.v0(1) + (g.L(1, 0) * dX + g.L(1, 1) * dY);
   }
+  if (n_dummy_end_ > n_free_) update_dummies(false);
   // 3-4. L_A with the operator at x^n, and the drift (L_A reads no position).
 #pragma omp parallel for if (parallel_) schedule(static)
   for (int a = 0; a < n_op_; ++a) {
@@ -588,9 +842,13 @@ bool Simulation::advance(double dt, double t1) {
       y_[a] += dt * vy_[a];
     }
   }
+  // Non-body particles move on straight lines: x = X + t1 (v0 + L (X - x0)).
   for (int p = n_free_; p < n_total_; ++p) {
-    x_[p] = X_[p] + gamma1 * Y_[p];
-    y_[p] = Y_[p];
+    const problem::Group& g = pb_.groups[group_[p]];
+    const double dX = X_[p] - g.x0(0), dY = Y_[p] - g.x0(1);
+    const Mat2 A = t1 * g.L;
+    x_[p] = X_[p] + (t1 * g.v0(0) + (A(0, 0) * dX + A(0, 1) * dY));
+    y_[p] = Y_[p] + (t1 * g.v0(1) + (A(1, 0) * dX + A(1, 1) * dY));
   }
   // Operator at x^{n+1} (current configuration).
   if (!reference) build_operators(x_, y_, false, nb_gx_, nb_gy_);
@@ -598,12 +856,19 @@ bool Simulation::advance(double dt, double t1) {
   // positions, velocities and (old) densities: F^{n+1} (Eq. (11)); reference configuration:
   // G_ab = F^{n+1}^-T G0_ab; L = (L_A + L_B)/2; density (into rho_next_, so the neighbours'
   // L_B still see rho^n); stress. Prescribed particles without own state: exact F.
-  const Mat2 Fh_n = homogeneous_F(gamma_), Fh_1 = homogeneous_F(gamma1);
-  for (int p = n_op_; p < n_total_; ++p) F_new_[p] = Fh_1;
+  // Homogeneous groups: F = I + t L along their affine path.
+  for (int p = n_op_; p < n_total_; ++p)
+    F_new_[p] = Mat2::Identity() + t1 * pb_.groups[group_[p]].L;
   const bool continuity = cfg_.options.density_update == DensityUpdate::continuity;
   const models::RateKind kind = cfg_.rate;
 #pragma omp parallel for if (parallel_) schedule(static)
   for (int a = 0; a < n_op_; ++a) {
+    if (a >= n_free_ && a < n_dummy_end_) {
+      // Dummy particle: rigid (F = I, L = 0); its stress is set by update_dummies.
+      F_new_[a] = F_[a];
+      rho_next_[a] = rho_[a];
+      continue;
+    }
     if (!reference && mode_[a] == kSolveFailed) status_[a] = kSingularK;
     Mat2 f;
     if (deformation_gradient(a, f))
@@ -620,7 +885,7 @@ bool Simulation::advance(double dt, double t1) {
       const double tr = L.trace();
       rho *= (1.0 - 0.5 * dt * tr) / (1.0 + 0.5 * dt * tr);
     } else if (det > 0.0) {
-      rho = rho0_ / det;
+      rho = rho0p_[a] / det;
     }
     rho_next_[a] = rho;
     // theta_[a] is polar_angle(F_[a]) (cached: one atan2 per particle and step).
@@ -628,31 +893,39 @@ bool Simulation::advance(double dt, double t1) {
     theta_[a] = theta1;
     spin_[a] = gn_spin_12_from_angles(theta0, theta1, dt);
     if (status_[a] != kOk) continue;
+    const int mi = mat_[a];
     const models::StepResult r =
-        gn_update_ ? gn_update_->advance(state_[a], models::sym(embed(L, 0.0)), theta0, theta1, dt)
-                   : models::objective_advance(*model_, kind, state_[a], embed(L, 0.0),
-                                               embed(F_[a], 1.0), embed(F_new_[a], 1.0), dt);
+        gn_updates_[mi]
+            ? gn_updates_[mi]->advance(state_[a], models::sym(embed(L, 0.0)), theta0, theta1, dt)
+            : models::objective_advance(*models_[mi], kind, state_[a], embed(L, 0.0),
+                                        embed(F_[a], 1.0), embed(F_new_[a], 1.0), dt);
     if (r.status != models::Status::ok) status_[a] = kMaterial;
   }
   if (n_op_ < n_total_) {
-    // Prescribed particles: one material point along the homogeneous path.
-    Mat2 Lh = Mat2::Zero();
-    Lh(0, 1) = rate_;
-    const models::StepResult r = models::objective_advance(*model_, kind, bstate_, embed(Lh, 0.0),
-                                                           embed(Fh_n, 1.0), embed(Fh_1, 1.0), dt);
-    if (r.status != models::Status::ok) {
-      for (int a = 0; a < n_op_; ++a) rho_[a] = rho_next_[a];
-      time_ = t1;
-      gamma_ = gamma1;
-      ++steps_;
-      dt_prev_ = dt;
-      fail(-1, "material update of the homogeneous boundary state failed: " + r.message);
-      return false;
-    }
-    for (int p = n_op_; p < n_total_; ++p) {
-      state_[p] = bstate_;
-      L_[p] = Lh;
-      spin_[p] = gn_spin_12(Fh_n, Fh_1, dt);
+    // Prescribed particles: one material point per group along its homogeneous path.
+    for (std::size_t gi = 0; gi < pb_.groups.size(); ++gi) {
+      const problem::Group& g = pb_.groups[gi];
+      if (g.stress != problem::GroupStress::homogeneous) continue;
+      const Mat2 Fh_n = Mat2::Identity() + time_ * g.L, Fh_1 = Mat2::Identity() + t1 * g.L;
+      const models::StepResult r =
+          models::objective_advance(*models_[g.material_body], kind, bstates_[gi],
+                                    embed(g.L, 0.0), embed(Fh_n, 1.0), embed(Fh_1, 1.0), dt);
+      if (r.status != models::Status::ok) {
+        for (int a = 0; a < n_op_; ++a) rho_[a] = rho_next_[a];
+        time_ = t1;
+        gamma_ = gamma1;
+        ++steps_;
+        dt_prev_ = dt;
+        fail(-1, "material update of the homogeneous boundary state failed: " + r.message);
+        return false;
+      }
+      const double spin = gn_spin_12(Fh_n, Fh_1, dt);
+      for (int p = n_op_; p < n_total_; ++p) {
+        if (group_[p] != static_cast<int>(gi)) continue;
+        state_[p] = bstates_[gi];
+        L_[p] = g.L;
+        spin_[p] = spin;
+      }
     }
   }
   std::swap(F_, F_new_);
@@ -667,7 +940,7 @@ bool Simulation::advance(double dt, double t1) {
   for (int p = 0; p < n_total_; ++p) {
     if (p < n_op_) rho_[p] = rho_next_[p];
     refresh_momentum_stress(p);
-    c_[p] = model_->wave_speed(state_[p], rho_[p]);
+    c_[p] = models_[mat_[p]]->wave_speed(state_[p], rho_[p]);
     smax = std::max(smax, finite_or_zero(c_[p] + std::hypot(vx_[p], vy_[p])));
     if (p < n_free_ && status_[p] == kOk &&
         !(std::isfinite(x_[p] + y_[p] + vx_[p] + vy_[p]) && state_[p].stress.allFinite()))
@@ -675,6 +948,7 @@ bool Simulation::advance(double dt, double t1) {
   }
   signal_speed_max_ = smax;
   signal_speed_valid_ = true;
+  if (n_dummy_end_ > n_free_) update_dummies(true);
 
   // 9. checks, first failing particle by index (deterministic).
   for (int a = 0; a < n_op_; ++a) {
@@ -713,6 +987,15 @@ bool Simulation::advance(double dt, double t1) {
   if (!std::isfinite(d.kinetic_energy)) {
     fail(-1, "non-finite kinetic energy");
     return false;
+  }
+  if (!pb_.simple_shear) {
+    // No reference field: only the absolute limit ke_floor (if set) applies.
+    if (cfg_.options.ke_floor > 0.0 && d.kinetic_energy > cfg_.options.ke_floor) {
+      fail(-1, "runaway kinetic energy: " + format_double(d.kinetic_energy) +
+                   " above ke_floor (" + format_double(cfg_.options.ke_floor) + ")");
+      return false;
+    }
+    return true;
   }
   if (d.ke_fluctuation > cfg_.options.ke_limit * d.ke_homogeneous + cfg_.options.ke_floor) {
     fail(-1, "runaway kinetic energy: the fluctuation about the homogeneous field is " +
@@ -753,9 +1036,9 @@ Simulation::Energies Simulation::energies() const {
   for (int a = 0; a < n_free_; ++a) {
     const double v2 = vx_[a] * vx_[a] + vy_[a] * vy_[a];
     const double vh = rate_ * y_[a];
-    e.kinetic_energy += 0.5 * mass_ * v2;
-    e.ke_homogeneous += 0.5 * mass_ * vh * vh;
-    e.ke_fluctuation += 0.5 * mass_ * ((vx_[a] - vh) * (vx_[a] - vh) + vy_[a] * vy_[a]);
+    e.kinetic_energy += 0.5 * m_[a] * v2;
+    e.ke_homogeneous += 0.5 * m_[a] * vh * vh;
+    e.ke_fluctuation += 0.5 * m_[a] * ((vx_[a] - vh) * (vx_[a] - vh) + vy_[a] * vy_[a]);
   }
   return e;
 }
@@ -779,9 +1062,9 @@ Diagnostics Simulation::diagnostics() const {
     d.sig_xy_max = std::max(d.sig_xy_max, state_[a].stress(0, 1));
     const double v2 = vx_[a] * vx_[a] + vy_[a] * vy_[a];
     const double vh = rate_ * y_[a];
-    d.kinetic_energy += 0.5 * mass_ * v2;
-    d.ke_homogeneous += 0.5 * mass_ * vh * vh;
-    d.ke_fluctuation += 0.5 * mass_ * ((vx_[a] - vh) * (vx_[a] - vh) + vy_[a] * vy_[a]);
+    d.kinetic_energy += 0.5 * m_[a] * v2;
+    d.ke_homogeneous += 0.5 * m_[a] * vh * vh;
+    d.ke_fluctuation += 0.5 * m_[a] * ((vx_[a] - vh) * (vx_[a] - vh) + vy_[a] * vy_[a]);
     if (cfg_.method == Method::ssph) {
       d.cond_max = std::max(d.cond_max, cond_[a]);
       if (mode_[a] == kSolveFirstOrder || mode_[a] == kSolveRegularised) ++d.n_fallback;

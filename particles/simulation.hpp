@@ -2,22 +2,25 @@
 /// The 2D plane-strain SPH / SSPH simple-shear simulation: particle arrays and the explicit
 /// step. The run driver (runner.hpp) and benchmarks drive it through step().
 ///
-/// Specimen: nx x ny free particles on a square lattice of spacing dx, origin at the
-/// specimen centre, surrounded by `boundary_layers` rings of prescribed particles with
-/// x = X + gamma Y, v = (gamma' Y, 0) (docs/particles.md §7). Free particles come first
-/// (indices 0..n_free-1, row by row), then the prescribed ones.
+/// The particles come from a problem (problem/problem.hpp): body particles first
+/// (indices 0..n_free-1; "free" = body), then dummy particles (walls and prescribed groups
+/// with the wall treatment, n_free..n_dummy_end-1), then prescribed particles that carry a
+/// homogeneous material state (the simple-shear ring: x = X + gamma Y, v = (gamma' Y, 0),
+/// docs/particles.md §7). A run file without "bodies" is the simple-shear specimen
+/// (problem/simple_shear.hpp).
 ///
 /// Step n -> n+1 (leapfrog; v holds the half-step velocity):
 ///  1. a^n from sigma^n with the operator at x^n (Eq. (10) / SPH momentum form, or the
 ///     difference form)
-///  2. v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 a^n; prescribed particles: exact field
+///  2. v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 (a^n + g - alpha v^{n-1/2}); prescribed
+///     particles: their field; dummy particles: velocity mirrored from the body (walls)
 ///  3. L_A = grad v^{n+1/2} with the operator at x^n (Eq. (9) / SPH)
 ///  4. x^{n+1} = x^n + dt v^{n+1/2}; operator rebuilt at x^{n+1} (current configuration)
 ///  5. F^{n+1} by Eq. (11); reference configuration: G_ab = F_a^-T G0_ab
 ///  6. L_B = grad v^{n+1/2} at x^{n+1}; L = (L_A + L_B)/2 (mid-step, second order)
 ///  7. rho^{n+1}: continuity (Eq. (7)) or rho0/det F
 ///  8. sigma^{n+1} = models::objective_advance(model, rate, state, L, F^n, F^{n+1}, dt)
-///  9. checks (breakdown), wave speeds for the next dt
+///  9. dummy-particle stress from the body at x^{n+1}; checks (breakdown), wave speeds
 /// Every loop is a per-particle gather (no scatter), so results do not depend on the number
 /// of OpenMP threads.
 #include <memory>
@@ -29,6 +32,7 @@
 #include "particles/deformation.hpp"
 #include "particles/kernel.hpp"
 #include "particles/material_update.hpp"
+#include "particles/problem/problem.hpp"
 #include "particles/run_config.hpp"
 #include "particles/ssph_operator.hpp"
 
@@ -66,9 +70,14 @@ class Simulation {
   /// Sets up particles, initial state and operators. Throws InputError (at /h_over_dx) if
   /// the SSPH system is singular in the initial configuration and no fallback is chosen.
   explicit Simulation(const RunConfig& config);
+  /// The same for an explicit problem (config gives method, kernel, options, time step).
+  Simulation(const RunConfig& config, problem::Problem problem);
 
   const RunConfig& config() const { return cfg_; }
   const models::Model& model() const { return *model_; }
+  /// The model of body particle p (the first body's model for other particles).
+  const models::Model& model_of(int p) const { return *models_[mat_[p]]; }
+  const problem::Problem& problem() const { return pb_; }
 
   /// min(cfl * h / max_a (c_a + |v_a|), cfl * rho_min h^2 / (2 eta)) (the second with the
   /// numerical viscosity eta only), capped by time_step.max_dt.
@@ -88,6 +97,19 @@ class Simulation {
   int n_free() const { return n_free_; }
   int n_total() const { return n_total_; }
   int n_boundary() const { return n_total_ - n_free_; }
+  int n_dummy_end() const { return n_dummy_end_; }
+  problem::Kind kind(int p) const { return kind_[p]; }
+  int body(int p) const { return body_[p]; }
+  int group(int p) const { return group_[p]; }
+  /// Particle mass per unit thickness.
+  double mass(int p) const { return m_[p]; }
+  /// Force the body particles exert on each group (walls, prescribed), per unit thickness:
+  /// minus the sum over body particles of m_a times the part of a_a from that group's
+  /// particles (stress, artificial viscosity and hourglass terms) at the current state.
+  std::vector<Vec2> group_forces() const;
+  /// Sum over body particles of -m g . x (zero at y = 0 for g = (0, -g)).
+  double potential_energy() const;
+  double max_body_speed() const;
   double dx() const { return dx_; }
   double h() const { return kernel_.h(); }
   double mass() const { return mass_; }
@@ -118,6 +140,7 @@ class Simulation {
   }
   const std::vector<signed char>& solve_mode() const { return mode_; }
   const std::vector<double>& spin_12() const { return spin_; }
+  const std::vector<Vec2>& dummy_normal() const { return normal_; }
   int lattice_i(int p) const { return li_[p]; }
   int lattice_j(int p) const { return lj_[p]; }
   bool is_free(int p) const { return p < n_free_; }
@@ -156,8 +179,15 @@ class Simulation {
   bool deformation_gradient(int p, Mat2& F) const;
   /// Reference configuration: particle p's row G = F^-T G0.
   void map_reference_row(int p, const Mat2& F);
-  /// The acceleration of free particle p from the current stresses (compute_accelerations).
-  Vec2 acceleration(int p) const;
+  /// The acceleration of free particle p from the current stresses (compute_accelerations),
+  /// gravity included; kOnly: the part from the neighbours in group `only` (no gravity).
+  template <bool kOnly = false>
+  Vec2 acceleration(int p, int only = -1) const;
+  /// Dummy particles: velocity (and, if `stress`, stress) from the body neighbours.
+  void update_dummies(bool stress);
+  void setup_dummy_normals();
+  /// Removes the groups whose release time has come (they are the last particles).
+  void release_groups(double t);
   void fail(int particle, const std::string& reason);
   /// The kinetic-energy sums of diagnostics() (the per-step runaway check).
   struct Energies {
@@ -166,10 +196,20 @@ class Simulation {
   Energies energies() const;
   void update_wave_speeds();
   bool advance(double dt, double t1);
-  Mat2 homogeneous_F(double gamma) const;
 
   RunConfig cfg_;
+  problem::Problem pb_;
   models::ModelPtr model_;
+  std::vector<models::ModelPtr> models_;  ///< per body
+  std::vector<std::shared_ptr<const GreenNaghdiPlaneUpdate>> gn_updates_;  ///< per body
+  std::vector<problem::Kind> kind_;
+  std::vector<int> body_, group_, mat_;
+  std::vector<double> m_, rho0p_;  ///< mass and initial density per particle
+  std::vector<Vec2> normal_;        ///< dummy particles: unit normal into the body
+  std::vector<models::State> bstates_;  ///< per group: homogeneous state (if any)
+  int n_dummy_end_ = 0;
+  Vec2 gravity_ = Vec2::Zero();
+  bool has_gravity_ = false;
   Kernel kernel_;
   double dx_ = 0.0, mass_ = 0.0, rho0_ = 0.0, rate_ = 0.0;
   int n_free_ = 0, n_total_ = 0, n_op_ = 0;
@@ -188,7 +228,6 @@ class Simulation {
   std::vector<models::State> state_;
   std::vector<Mat2> F_, F_new_, L_A_, L_;
   std::vector<double> theta_;                                ///< polar_angle(F_[p]) [rad]
-  std::shared_ptr<const GreenNaghdiPlaneUpdate> gn_update_;  ///< green_naghdi rate only
   /// SSPH, current configuration: the 1-norm condition estimate of K is deferred when a
   /// bound proves K regular enough (ssph_operator.hpp), and computed (bit-identically, from
   /// the same neighbour table and positions) only when cond() or diagnostics() is asked.
@@ -207,7 +246,6 @@ class Simulation {
   CellList cells_;
   std::vector<double> vol_;  ///< m / rho of the last operator build (scratch)
 
-  models::State bstate_;  ///< homogeneous state of the prescribed particles
   std::vector<int> probe_;
   double time_ = 0.0, gamma_ = 0.0, dt_prev_ = 0.0;
   long steps_ = 0;

@@ -1,0 +1,376 @@
+#include "particles/problem/bvp_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "common/error.hpp"
+#include "common/output.hpp"
+#include "particles/kernel.hpp"
+#include "particles/problem/problem.hpp"
+#include "particles/problem/region.hpp"
+
+namespace geo::particles::problem {
+
+namespace {
+
+template <class E>
+E pick(ObjectReader& r, const std::string& key, const std::vector<std::string>& names,
+       const std::string& fallback) {
+  const std::string v = r.choice(key, names, fallback);
+  return static_cast<E>(std::find(names.begin(), names.end(), v) - names.begin());
+}
+
+double positive(ObjectReader& r, const std::string& key, double fallback) {
+  const double v = r.number(key, fallback);
+  if (!(v > 0.0) || !std::isfinite(v)) r.fail(key, "must be a positive number");
+  return v;
+}
+
+double positive(ObjectReader& r, const std::string& key) {
+  const double v = r.number(key);
+  if (!(v > 0.0) || !std::isfinite(v)) r.fail(key, "must be a positive number");
+  return v;
+}
+
+Vec2 vec2(ObjectReader& r, const std::string& key) {
+  const std::vector<double> v = r.number_array(key);
+  if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1]))
+    r.fail(key, "expected [x, y] (two finite numbers)");
+  return Vec2(v[0], v[1]);
+}
+
+std::string name_of(ObjectReader& r, std::vector<std::string>& used) {
+  const std::string n = r.string("name");
+  if (n.empty() || n.find_first_of(",\" \t\n") != std::string::npos)
+    r.fail("name", "must be non-empty without spaces, commas or quotes (it names CSV columns)");
+  if (std::find(used.begin(), used.end(), n) != used.end())
+    r.fail("name", "\"" + n + "\" is already used by another body or group");
+  used.push_back(n);
+  return n;
+}
+
+Contact read_contact(ObjectReader& r, double& mu, const std::string& fallback) {
+  if (r.has("contact") && r.json().at("contact").is_object()) {
+    ObjectReader c = r.object("contact");
+    mu = c.number("friction");
+    if (!(mu >= 0.0) || !std::isfinite(mu)) c.fail("friction", "must be >= 0");
+    c.finish();
+    return Contact::friction;
+  }
+  return pick<Contact>(r, "contact", {"no_slip", "free_slip"}, fallback);
+}
+
+struct PendingRegion {
+  Region region;
+  std::string path, label;
+};
+
+}  // namespace
+
+RunConfig parse_bvp_config(const Json& json, const std::string& file) {
+  ObjectReader r(json, "", file);
+  RunConfig c;
+  c.file = file;
+  auto pb = std::make_shared<Problem>();
+  const int schema = r.integer("schema_version", 1);
+  if (schema != 1) r.fail("schema_version", "unsupported schema_version (this program reads 1)");
+  c.title = r.string("title", "");
+  r.ignore("description");
+  c.method = pick<Method>(r, "method", {"sph", "ssph"}, "ssph");
+  try {
+    c.kernel = kernel_from_string(r.choice("kernel", kernel_names(), "cubic_spline"));
+  } catch (const std::invalid_argument& e) {
+    r.fail("kernel", e.what());
+  }
+  c.h_over_dx = positive(r, "h_over_dx", 1.2);
+  const Kernel kern(c.kernel, c.h_over_dx);  // in units of dx
+  if (c.method == Method::sph && !kern.differentiable())
+    r.fail("kernel", "\"" + to_string(c.kernel) +
+                         "\" is not differentiable at its support; use it with method \"ssph\"");
+  const double rows_needed = c.method == Method::ssph ? 2.0 : 1.0;
+  if (kern.support() <= rows_needed * (1.0 + 1e-12))
+    r.fail("h_over_dx", "too small: the support must exceed " + format_double(rows_needed) +
+                            " dx (h_over_dx > " + format_double(rows_needed / kern.kappa()) +
+                            ")");
+  if (c.h_over_dx > 6.0) r.fail("h_over_dx", "must not exceed 6");
+  const double dx = positive(r, "dx");
+  pb->dx = dx;
+  c.width = dx;  // RunConfig::dx() = width / nx = dx
+  c.nx = 1;
+  const double support = kern.support() * dx;
+  pb->gravity = r.has("gravity") ? vec2(r, "gravity") : Vec2(Vec2::Zero());
+  try {
+    c.rate =
+        models::rate_from_string(r.choice("objective_rate", models::rate_names(), "green_naghdi"));
+  } catch (const std::invalid_argument& e) {
+    r.fail("objective_rate", e.what());
+  }
+
+  std::vector<std::string> names;
+  std::vector<PendingRegion> regions;  // every region so far (overlap check)
+  Particles& P = pb->particles;
+  // Fills a region, checks it is non-empty and overlaps no earlier region.
+  auto fill = [&](ObjectReader& o, const std::string& label) {
+    Region g = read_region(o, "region", dx);
+    const std::string path = o.child_path("region");
+    std::vector<LatticePoint> pts = fill_region(g, dx);
+    if (pts.empty())
+      throw InputError(file, path,
+                       "holds no particle: no cell centre of the dx = " + format_double(dx) +
+                           " lattice lies inside it");
+    for (const PendingRegion& q : regions)
+      for (const LatticePoint& lp : pts)
+        if (q.region.contains(lp.x, 1e-9 * dx))
+          throw InputError(file, path,
+                           "overlaps " + q.label + " (" + q.path + "): the particle at (" +
+                               format_double(lp.x(0)) + ", " + format_double(lp.x(1)) +
+                               ") lies inside both");
+    regions.push_back({g, path, label});
+    return std::make_pair(g, pts);
+  };
+
+  // Bodies.
+  const Json& bodies = r.value("bodies");
+  if (!bodies.is_array() || bodies.empty()) r.fail("bodies", "expected a non-empty array");
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const std::string path = "/bodies/" + std::to_string(k);
+    if (!bodies[k].is_object()) throw InputError(file, path, "expected an object");
+    ObjectReader b(bodies[k], path, file);
+    Body body;
+    body.name = name_of(b, names);
+    body.material = models::load_material(b, "material");
+    try {
+      models::check_rate_supported(*body.material.model, c.rate);
+    } catch (const std::invalid_argument& e) {
+      r.fail("objective_rate", e.what());
+    }
+    body.density = positive(b, "density");
+    bool geostatic = false;
+    double K0 = 0.0, surface = 0.0;
+    if (b.has("initial_stress") && b.json().at("initial_stress").is_object()) {
+      ObjectReader is = b.object("initial_stress");
+      ObjectReader gs = is.object("geostatic");
+      K0 = gs.number("K0");
+      if (!(K0 >= 0.0) || !std::isfinite(K0)) gs.fail("K0", "must be >= 0");
+      surface = gs.number("surface_y");
+      gs.finish();
+      is.finish();
+      geostatic = true;
+    } else {
+      b.choice("initial_stress", {"zero"}, "zero");
+    }
+    auto [g, pts] = fill(b, "body '" + body.name + "'");
+    const double area = g.area();
+    // Rectangles: m = rho dx^2 (n dx^2 = area exactly); polygons: m = rho A / n, so that
+    // the body's mass is rho times its exact area (particle volume A / n).
+    const double vol = g.shape == Region::Shape::rectangle ? dx * dx : area / pts.size();
+    for (const LatticePoint& lp : pts) {
+      P.X.push_back(lp.x(0));
+      P.Y.push_back(lp.x(1));
+      P.kind.push_back(Kind::body);
+      P.body.push_back(static_cast<int>(k));
+      P.group.push_back(-1);
+      P.li.push_back(lp.i);
+      P.lj.push_back(lp.j);
+      P.mass.push_back(body.density * vol);
+      P.rho0.push_back(body.density);
+      models::State s = body.material.initial;
+      if (geostatic) {
+        // sig_yy = rho g_y (surface - y) (tension positive: compressive below the surface
+        // for g_y < 0), sig_xx = sig_zz = K0 sig_yy, zero above the surface.
+        const double syy = body.density * pb->gravity(1) * std::max(surface - lp.x(1), 0.0);
+        s.stress.setZero();
+        s.stress(0, 0) = s.stress(2, 2) = K0 * syy;
+        s.stress(1, 1) = syy;
+      }
+      P.initial.push_back(s);
+    }
+    b.finish();
+    pb->bodies.push_back(std::move(body));
+  }
+  const double rho_default = pb->bodies[0].density;
+
+  // Walls and prescribed groups: their particles, in group order (sorted below).
+  struct GroupPts {
+    std::vector<LatticePoint> pts;
+    double vol;
+  };
+  std::vector<GroupPts> gpts;
+  auto read_groups = [&](const std::string& key, Kind kind) {
+    if (!r.has(key)) return;
+    const Json& arr = r.value(key);
+    if (!arr.is_array()) r.fail(key, "expected an array");
+    for (std::size_t k = 0; k < arr.size(); ++k) {
+      const std::string path = "/" + key + "/" + std::to_string(k);
+      if (!arr[k].is_object()) throw InputError(file, path, "expected an object");
+      ObjectReader o(arr[k], path, file);
+      Group g;
+      g.kind = kind;
+      g.json_path = path;
+      g.name = name_of(o, names);
+      g.contact = read_contact(o, g.friction, "no_slip");
+      g.density = positive(o, "density", rho_default);
+      if (kind == Kind::prescribed) {
+        const Json& v = o.value("velocity");
+        if (v.is_array()) {
+          g.v0 = vec2(o, "velocity");
+        } else if (v.is_object()) {
+          ObjectReader vo = o.object("velocity");
+          g.v0 = vo.has("v0") ? vec2(vo, "v0") : Vec2(Vec2::Zero());
+          g.x0 = vo.has("x0") ? vec2(vo, "x0") : Vec2(Vec2::Zero());
+          const Json& L = vo.value("L");
+          if (!L.is_array() || L.size() != 2 || !L[0].is_array() || !L[1].is_array() ||
+              L[0].size() != 2 || L[1].size() != 2)
+            vo.fail("L", "expected [[L_xx, L_xy], [L_yx, L_yy]]");
+          for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) {
+              if (!L[i][j].is_number()) vo.fail("L", "expected numbers");
+              g.L(i, j) = L[i][j].get<double>();
+            }
+          vo.finish();
+        } else {
+          o.fail("velocity", "expected [vx, vy] or {\"v0\", \"L\", \"x0\"}");
+        }
+        if (o.has("release_time")) {
+          g.release_time = o.number("release_time");
+          if (!(g.release_time >= 0.0)) o.fail("release_time", "must be >= 0");
+        }
+      }
+      auto [reg, pts] = fill(o, (kind == Kind::wall ? "wall '" : "group '") + g.name + "'");
+      if (kind == Kind::wall && reg.shape == Region::Shape::rectangle &&
+          reg.thickness() + 1e-9 * dx < support - 0.5 * dx)
+        throw InputError(file, path + "/region",
+                         "wall thinner than the kernel support: " + format_double(reg.thickness()) +
+                             " < kappa h - dx/2 = " + format_double(support - 0.5 * dx) +
+                             " (the dummy layers must cover the support of the body particle "
+                             "next to the wall)");
+      o.finish();
+      pb->groups.push_back(g);
+      gpts.push_back({pts, dx * dx});
+    }
+  };
+  read_groups("walls", Kind::wall);
+  read_groups("prescribed", Kind::prescribed);
+  // Dummy groups ordered by release time, latest first (never released first), so that a
+  // release removes the last particles.
+  std::vector<int> order(pb->groups.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return pb->groups[a].release_time > pb->groups[b].release_time;
+  });
+  for (int gi : order) {
+    const Group& g = pb->groups[gi];
+    for (const LatticePoint& lp : gpts[gi].pts) {
+      P.X.push_back(lp.x(0));
+      P.Y.push_back(lp.x(1));
+      P.kind.push_back(g.kind);
+      P.body.push_back(-1);
+      P.group.push_back(gi);
+      P.li.push_back(lp.i);
+      P.lj.push_back(lp.j);
+      P.mass.push_back(g.density * gpts[gi].vol);
+      P.rho0.push_back(g.density);
+      P.initial.push_back(pb->bodies[0].material.initial);
+      P.initial.back().stress.setZero();
+    }
+  }
+
+  if (r.has("damping")) {
+    ObjectReader d = r.object("damping");
+    d.choice("type", {"mass_proportional"}, "mass_proportional");
+    pb->damping.alpha = d.number("alpha");
+    if (!(pb->damping.alpha >= 0.0) || !std::isfinite(pb->damping.alpha))
+      d.fail("alpha", "must be >= 0 [1/time]");
+    pb->damping.until = d.number("until", pb->damping.until);
+    d.finish();
+  }
+  {
+    ObjectReader e = r.object("end");
+    pb->end_time = positive(e, "time");
+    if (e.has("rest")) {
+      ObjectReader rs = e.object("rest");
+      pb->rest_speed = rs.number("max_speed", 0.0);
+      pb->rest_ke_ratio = rs.number("ke_ratio", 0.0);
+      pb->rest_after = rs.number("after", 0.0);
+      if (pb->rest_speed < 0.0) rs.fail("max_speed", "must be >= 0");
+      if (pb->rest_ke_ratio < 0.0) rs.fail("ke_ratio", "must be >= 0");
+      if (pb->rest_speed == 0.0 && pb->rest_ke_ratio == 0.0)
+        rs.fail("max_speed", "give max_speed or ke_ratio (> 0)");
+      rs.finish();
+    }
+    e.finish();
+  }
+  {
+    static const Json kEmpty = Json::object();
+    ObjectReader t =
+        r.has("time_step") ? r.object("time_step") : ObjectReader(kEmpty, "/time_step", file);
+    r.ignore("time_step");
+    c.cfl = positive(t, "cfl", 0.2);
+    if (c.cfl > 1.0) t.fail("cfl", "must not exceed 1");
+    c.max_dt = t.number("max_dt", 0.0);
+    if (c.max_dt < 0.0) t.fail("max_dt", "must be >= 0 (0: no cap)");
+    const double ms = t.number("max_steps", 1e8);
+    if (!(ms >= 1.0)) t.fail("max_steps", "must be >= 1");
+    c.max_steps = static_cast<long>(ms);
+    t.finish();
+  }
+  {
+    static const Json kEmpty = Json::object();
+    ObjectReader o = r.has("output") ? r.object("output") : ObjectReader(kEmpty, "/output", file);
+    r.ignore("output");
+    pb->every_time = positive(o, "every_time", pb->end_time / 100.0);
+    if (o.has("snapshots")) pb->snapshot_times = o.number_array("snapshots");
+    for (std::size_t i = 0; i < pb->snapshot_times.size(); ++i)
+      if (!(pb->snapshot_times[i] >= 0.0) || pb->snapshot_times[i] > pb->end_time)
+        throw InputError(file, "/output/snapshots/" + std::to_string(i),
+                         "must lie between 0 and end.time");
+    std::sort(pb->snapshot_times.begin(), pb->snapshot_times.end());
+    if (o.has("probes")) {
+      ObjectReader pr = o.object("probes");
+      for (auto it = pr.json().begin(); it != pr.json().end(); ++it) {
+        Probe p;
+        p.name = it.key();
+        if (p.name.empty() || p.name.find_first_of(",\" \t\n") != std::string::npos)
+          pr.fail(it.key(), "probe names must be non-empty without spaces, commas or quotes");
+        p.point = vec2(pr, it.key());
+        pb->probes.push_back(p);
+      }
+      pr.finish();
+    }
+    o.finish();
+  }
+  Json options_out;
+  {
+    static const Json kEmpty = Json::object();
+    ObjectReader o =
+        r.has("options") ? r.object("options") : ObjectReader(kEmpty, "/options", file);
+    r.ignore("options");
+    read_run_options(o, c, options_out);
+    bool release = false;
+    for (const Group& g : pb->groups) release |= std::isfinite(g.release_time);
+    if (release && c.options.configuration == Configuration::reference)
+      o.fail("configuration", "\"reference\" cannot be combined with a prescribed release_time");
+  }
+  r.finish();
+  c.material = pb->bodies[0].material;
+  c.density = pb->bodies[0].density;
+  for (std::size_t k = 1; k < pb->bodies.size(); ++k)
+    c.material.warnings.insert(c.material.warnings.end(),
+                               pb->bodies[k].material.warnings.begin(),
+                               pb->bodies[k].material.warnings.end());
+  c.resolved = json;
+  c.resolved["schema_version"] = 1;
+  c.resolved["method"] = to_string(c.method);
+  c.resolved["kernel"] = to_string(c.kernel);
+  c.resolved["h_over_dx"] = c.h_over_dx;
+  c.resolved["objective_rate"] = models::to_string(c.rate);
+  c.resolved["time_step"] = {{"cfl", c.cfl}, {"max_dt", c.max_dt}, {"max_steps", c.max_steps}};
+  c.resolved["options"] = options_out;
+  for (std::size_t k = 0; k < pb->bodies.size(); ++k)
+    c.resolved["bodies"][k]["material"] = pb->bodies[k].material.resolved;
+  c.problem = pb;
+  return c;
+}
+
+}  // namespace geo::particles::problem

@@ -1,0 +1,103 @@
+#pragma once
+/// A particle problem: the particles (reference positions, kind, body, group, mass, initial
+/// state), the bodies' materials, the wall / prescribed groups and the loads. Everything
+/// here is read from a run file (problem/bvp_config.hpp) or built from the simple-shear
+/// specimen (simple_shear.hpp); the engine (simulation.hpp) knows nothing about regions.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "models/material.hpp"
+#include "particles/deformation.hpp"
+
+namespace geo::particles::problem {
+
+/// What a particle is. Bodies carry material and move by the momentum equation; walls are
+/// fixed dummy particles; prescribed particles move with a given velocity field.
+enum class Kind : signed char { body = 0, wall = 1, prescribed = 2 };
+
+/// Contact condition of a dummy-particle group (walls, and prescribed groups with the wall
+/// treatment): the dummy velocity and shear stress (particles/README.md, "Walls").
+enum class Contact { no_slip, free_slip, friction };
+
+/// Stress carried by a non-body group. homogeneous: one material point integrated along
+/// the group's affine deformation F = I + t L (the simple-shear ring); dummy: extrapolated
+/// from the neighbouring body particles each step (Adami, Hu & Adams 2012).
+enum class GroupStress { homogeneous, dummy };
+
+struct Body {
+  std::string name;
+  models::Material material;
+  double density = 0.0;  ///< rho0 [mass/length^3]
+};
+
+struct Group {
+  std::string name;
+  Kind kind = Kind::wall;
+  Contact contact = Contact::no_slip;
+  double friction = 0.0;  ///< Coulomb coefficient mu (contact friction)
+  GroupStress stress = GroupStress::dummy;
+  int material_body = -1;  ///< homogeneous: the body whose material the group carries
+  /// Prescribed velocity v = v0 + L (X - x0), evaluated at the reference position X (each
+  /// particle moves on a straight line: x = X + t v); zero for walls.
+  Vec2 v0 = Vec2::Zero();
+  Mat2 L = Mat2::Zero();
+  Vec2 x0 = Vec2::Zero();
+  /// Time at which the group is removed (a gate); infinity: never.
+  double release_time = std::numeric_limits<double>::infinity();
+  double density = 0.0;  ///< dummy particles' density (mass = density dx^2)
+  std::string json_path;  ///< for messages
+};
+
+/// Structure of arrays, one entry per particle. Order: body particles first (body by body),
+/// then wall particles, then prescribed particles (those released earliest last).
+struct Particles {
+  std::vector<double> X, Y;
+  std::vector<Kind> kind;
+  std::vector<int> body;   ///< body index (-1 for wall / prescribed)
+  std::vector<int> group;  ///< group index (-1 for body particles)
+  std::vector<int> li, lj;  ///< lattice indices within the region (labels only)
+  std::vector<double> mass;  ///< per unit thickness
+  std::vector<double> rho0;
+  std::vector<models::State> initial;
+  std::size_t size() const { return X.size(); }
+};
+
+/// A named reference point whose nearest body particle (in the reference configuration)
+/// is reported in history.csv.
+struct Probe {
+  std::string name;
+  Vec2 point = Vec2::Zero();
+};
+
+/// Mass-proportional viscous damping a -= alpha v on the body particles, active while
+/// t < until.
+struct Damping {
+  double alpha = 0.0;  ///< [1/time]
+  double until = std::numeric_limits<double>::infinity();
+};
+
+struct Problem {
+  double dx = 0.0;
+  std::vector<Body> bodies;
+  std::vector<Group> groups;
+  Particles particles;
+  Vec2 gravity = Vec2::Zero();
+  Damping damping;
+  std::vector<Probe> probes;
+  /// Simple shear only: the runaway check compares the kinetic energy of the fluctuation
+  /// about v = (rate y, 0) with that of the field itself. Other problems have no reference
+  /// field and use the absolute limit options.ke_floor (if > 0).
+  bool simple_shear = false;
+  double shear_rate = 0.0;
+  // Run control of boundary-value problems (time based).
+  double end_time = 0.0;
+  double rest_speed = 0.0;      ///< end when max body speed < rest_speed (0: off) ...
+  double rest_ke_ratio = 0.0;   ///< ... or KE < rest_ke_ratio * the run's max KE (0: off)
+  double rest_after = 0.0;      ///< the rest criteria apply from this time on
+  double every_time = 0.0;      ///< history row interval
+  std::vector<double> snapshot_times;
+  int n_body() const;
+};
+
+}  // namespace geo::particles::problem

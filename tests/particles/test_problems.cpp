@@ -1,0 +1,238 @@
+// Boundary-value problems (particles/problem/): region filling, bodies at rest, gravity
+// reaction, momentum balance with walls, bad input, and the simple-shear regression against
+// the outputs of the engine before the restructure (tests/particles/reference/).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "helpers.hpp"
+#include "particles/problem/bvp_config.hpp"
+#include "particles/problem/problem.hpp"
+#include "particles/problem/region.hpp"
+#include "particles/simulation.hpp"
+
+using namespace geo::particles;
+using namespace geo::particles::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kColumn = R"({
+  "schema_version": 1, "method": "sph", "kernel": "cubic_spline", "h_over_dx": 1.2,
+  "dx": 0.05, "gravity": [0.0, -9.81],
+  "bodies": [ { "name": "column", "region": { "rectangle": [0.0, 0.0, 0.2, 1.0] },
+                "material": { "model": "linear_elastic", "parameters": { "G": 7.5e6, "nu": 0.3 } },
+                "density": 2000 } ],
+  "walls": [
+    { "name": "base", "region": { "rectangle": [-0.15, -0.15, 0.35, 0.0] }, "contact": "free_slip" },
+    { "name": "left", "region": { "rectangle": [-0.15, 0.0, 0.0, 1.1] }, "contact": "free_slip" },
+    { "name": "right", "region": { "rectangle": [0.2, 0.0, 0.35, 1.1] }, "contact": "free_slip" } ],
+  "damping": { "type": "mass_proportional", "alpha": 360 },
+  "end": { "time": 0.3 } })";
+
+RunConfig bvp(const std::string& base, const std::string& patch = "{}") {
+  geo::Json j = geo::parse_json_text(base, "base");
+  j.merge_patch(geo::parse_json_text(patch, "patch"));
+  return problem::parse_bvp_config(j, test_file());
+}
+
+double total_mass(const Simulation& s) {
+  double m = 0.0;
+  for (int a = 0; a < s.n_free(); ++a) m += s.mass(a);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("rectangles are filled cell-centred: count, positions, mass = rho * area",
+          "[problem]") {
+  const RunConfig c = bvp(kColumn);
+  const problem::Particles& P = c.problem->particles;
+  int n_body = 0;
+  double m = 0.0, xmin = 1e9, ymax = -1e9;
+  for (std::size_t p = 0; p < P.size(); ++p)
+    if (P.kind[p] == problem::Kind::body) {
+      ++n_body;
+      m += P.mass[p];
+      xmin = std::min(xmin, P.X[p]);
+      ymax = std::max(ymax, P.Y[p]);
+    }
+  CHECK(n_body == 4 * 20);
+  CHECK(m == Approx(2000 * 0.2 * 1.0).epsilon(1e-13));
+  CHECK(xmin == Approx(0.025).epsilon(1e-13));
+  CHECK(ymax == Approx(0.975).epsilon(1e-13));
+  // Walls: base 10 x 3, sides 3 x 22 each.
+  CHECK(static_cast<int>(P.size()) - n_body == 10 * 3 + 2 * 3 * 22);
+}
+
+TEST_CASE("polygons: lattice-aligned L shape holds area/dx^2 particles; mass = rho * exact area",
+          "[problem]") {
+  // L shape: 0.2 x 0.1 plus 0.1 x 0.1 on top-left: area 0.03.
+  const RunConfig c = bvp(kColumn, R"({"walls": null, "bodies": [ { "name": "l", "density": 1500,
+      "material": { "model": "linear_elastic", "parameters": { "G": 1e6, "nu": 0.3 } },
+      "region": { "polygon": [[0, 0], [0.2, 0], [0.2, 0.1], [0.1, 0.1], [0.1, 0.2], [0, 0.2]] } } ]})");
+  const problem::Particles& P = c.problem->particles;
+  CHECK(P.size() == 12u);  // 0.03 / 0.05^2
+  double m = 0.0;
+  for (double mp : P.mass) m += mp;
+  CHECK(m == Approx(1500 * 0.03).epsilon(1e-13));
+  // A triangle whose hypotenuse cuts cells: the mass is still rho times the exact area.
+  const RunConfig t = bvp(kColumn, R"({"walls": null, "bodies": [ { "name": "t", "density": 1000,
+      "material": { "model": "linear_elastic", "parameters": { "G": 1e6, "nu": 0.3 } },
+      "region": { "polygon": [[0, 0], [0.53, 0], [0, 0.31]] } } ]})");
+  double mt = 0.0;
+  for (double mp : t.problem->particles.mass) mt += mp;
+  CHECK(mt == Approx(1000 * 0.5 * 0.53 * 0.31).epsilon(1e-13));
+  // Every particle centre lies inside the triangle.
+  for (std::size_t p = 0; p < t.problem->particles.size(); ++p)
+    CHECK(t.problem->particles.X[p] / 0.53 + t.problem->particles.Y[p] / 0.31 < 1.0);
+  problem::Region r;
+  r.shape = problem::Region::Shape::polygon;
+  r.points = {Vec2(0, 0), Vec2(0.53, 0), Vec2(0, 0.31)};
+  CHECK(r.area() == Approx(0.5 * 0.53 * 0.31).epsilon(1e-15));
+}
+
+TEST_CASE("a body at rest under zero gravity stays at rest (SPH and SSPH, walls)", "[problem]") {
+  for (const char* method : {"sph", "ssph"}) {
+    const RunConfig c = bvp(kColumn, std::string(R"({"gravity": [0, 0], "method": ")") + method +
+                                         R"(", "damping": null})");
+    Simulation s(c);
+    for (int k = 0; k < 200; ++k) REQUIRE(s.step(s.stable_dt()));
+    double vmax = 0.0, smax = 0.0, dmax = 0.0;
+    for (int a = 0; a < s.n_free(); ++a) {
+      vmax = std::max(vmax, std::hypot(s.vx()[a], s.vy()[a]));
+      smax = std::max(smax, s.states()[a].stress.cwiseAbs().maxCoeff());
+      dmax = std::max(dmax, std::hypot(s.x()[a] - s.X()[a], s.y()[a] - s.Y()[a]));
+    }
+    INFO(method);
+    CHECK(vmax <= 1e-15);
+    CHECK(smax <= 1e-6);  // [Pa], G = 7.5e6
+    CHECK(dmax <= 1e-15);
+  }
+}
+
+TEST_CASE("SPH momentum balance: a step changes the body momentum by the impulse of gravity "
+          "and of the wall forces",
+          "[problem]") {
+  // The SPH pair forces between body particles cancel (symmetric form), so
+  // sum_a m_a (v_a^{n+1/2} - v_a^{n-1/2}) = kick * (M g - sum_groups F_group) exactly
+  // up to round-off. Checked for free-slip and no-slip walls, after the column has started
+  // to move (non-zero stresses, dummy velocities and stresses).
+  for (const char* contact : {"free_slip", "no_slip"}) {
+    const std::string patch =
+        std::string(R"({"damping": null, "walls": [ { "name": "base", "contact": ")") + contact +
+        R"(", "region": { "rectangle": [-0.15, -0.15, 0.35, 0.0] } }, { "name": "left",
+        "contact": ")" + contact + R"(", "region": { "rectangle": [-0.15, 0.0, 0.0, 1.1] } } ]})";
+    Simulation s(bvp(kColumn, patch));
+    const double dt = s.stable_dt();
+    for (int k = 0; k < 50; ++k) REQUIRE(s.step(dt));
+    auto momentum = [&]() {
+      Vec2 p = Vec2::Zero();
+      for (int a = 0; a < s.n_free(); ++a) p += s.mass(a) * Vec2(s.vx()[a], s.vy()[a]);
+      return p;
+    };
+    const Vec2 p0 = momentum();
+    Vec2 impulse = total_mass(s) * Vec2(0.0, -9.81);
+    for (const Vec2& f : s.group_forces()) impulse -= f;
+    REQUIRE(s.step(dt));
+    const Vec2 dp = momentum() - p0;
+    const double scale = total_mass(s) * 9.81 * dt;
+    INFO(contact << ": dp = " << dp.transpose() << ", impulse = " << (dt * impulse).transpose());
+    CHECK(std::abs(dp(0) - dt * impulse(0)) <= 1e-10 * scale);
+    CHECK(std::abs(dp(1) - dt * impulse(1)) <= 1e-10 * scale);
+    // The left wall is free to take a horizontal force; with free slip it takes no vertical
+    // shear from the mirrored dummy stress only approximately, so no claim on its fy here.
+  }
+}
+
+TEST_CASE("gravity column at rest: the walls carry the weight to 1e-6 (SPH)", "[problem]") {
+  Simulation s(bvp(kColumn));
+  while (s.time() < 0.25) REQUIRE(s.step(s.stable_dt()));
+  const double W = total_mass(s) * 9.81;
+  double fy = 0.0;
+  for (const Vec2& f : s.group_forces()) fy += f(1);
+  INFO("sum of wall fy = " << fy << ", weight = " << W << ", max speed " << s.max_body_speed());
+  CHECK(std::abs(-fy / W - 1.0) <= 1e-6);
+  // The base alone carries most of it (the side walls carry the rest through the SPH
+  // pair terms across the wall-adjacent columns).
+  CHECK(-s.group_forces()[0](1) / W > 0.9);
+}
+
+TEST_CASE("the simple shear as a problem: one body plus a prescribed ring", "[problem]") {
+  const RunConfig c = make_config(R"({"specimen": {"nx": 6, "ny": 6, "boundary_layers": 2}})");
+  Simulation s(c);
+  const problem::Problem& pb = s.problem();
+  REQUIRE(pb.bodies.size() == 1u);
+  REQUIRE(pb.groups.size() == 1u);
+  CHECK(pb.groups[0].kind == problem::Kind::prescribed);
+  CHECK(pb.groups[0].stress == problem::GroupStress::homogeneous);
+  CHECK(pb.groups[0].L(0, 1) == c.shear_rate);
+  CHECK(s.n_free() == 36);
+  CHECK(s.n_total() == 100);
+  for (int p = s.n_free(); p < s.n_total(); ++p) CHECK(s.kind(p) == problem::Kind::prescribed);
+}
+
+TEST_CASE("simple-shear runs reproduce the outputs of the engine before the restructure",
+          "[problem][exe]") {
+  // History files made by the particles executable of commit 9b8cd9c (before the problem
+  // restructure) from the run files in tests/particles/reference/.
+  const std::string ref = std::string(GEO_SOURCE_DIR) + "/tests/particles/reference/";
+  for (const char* name :
+       {"elastic_ssph_best", "elastic_sph", "case1_ssph_best", "elastic_ssph_layers2"}) {
+    const std::string dir = temp_dir(name);
+    const ExeResult r = run_particles_exe(
+        "\"" + ref + name + ".json\" -q --overwrite -o \"" + dir + "/out\"", dir + "/log");
+    const std::string status = read_text(ref + name + ".status.txt");
+    INFO(name << ": " << r.output);
+    CHECK(r.code == (status.rfind("breakdown", 0) == 0 ? 2 : 0));
+    CHECK(read_text(dir + "/out/history.csv") == read_text(ref + name + ".history.csv"));
+    const geo::Json meta = geo::parse_json_text(read_text(dir + "/out/meta.json"), "meta");
+    CHECK(status == meta["status"].get<std::string>() + "\n" + meta.value("reason", "") + "\n");
+  }
+}
+
+TEST_CASE("bad boundary-value input: exit 1 with the JSON path", "[problem][exe]") {
+  const std::string dir = temp_dir("bvp_bad");
+  struct Case {
+    const char* patch;
+    const char* path;
+    const char* text;
+  } cases[] = {
+      {R"({"bodeis": 1})", "/bodeis", "bodies"},
+      {R"({"bodies": [ { "name": "c", "density": 2000, "material": { "model": "linear_elastic",
+          "parameters": { "G": 1e6, "nu": 0.3 } }, "region": { "polygon": [[0, 0], [1, 0]] } } ]})",
+       "/bodies/0/region/polygon", "at least 3"},
+      {R"({"bodies": [ { "name": "c", "density": 2000, "material": { "model": "linear_elastic",
+          "parameters": { "G": 1e6, "nu": 0.3 } }, "region": { "polygon": [[0, 0], [0.04, 0], [0, 0.04]] } } ]})",
+       "/bodies/0/region", "holds no particle"},
+      {R"({"walls": [ { "name": "base", "region": { "rectangle": [-0.1, -0.05, 0.3, 0.0] } } ]})",
+       "/walls/0/region", "thinner than the kernel support"},
+      {R"({"bodies": [ { "name": "a", "density": 2000, "material": { "model": "linear_elastic",
+          "parameters": { "G": 1e6, "nu": 0.3 } }, "region": { "rectangle": [0, 0, 0.2, 1.0] } },
+          { "name": "b", "density": 2000, "material": { "model": "linear_elastic",
+          "parameters": { "G": 1e6, "nu": 0.3 } }, "region": { "rectangle": [0.1, 0.5, 0.3, 0.6] } } ],
+          "walls": null})",
+       "/bodies/1/region", "overlaps body 'a'"},
+      {R"({"walls": [ { "name": "w", "region": { "rectangle": [0.1, 0.9, 0.3, 1.1] } } ]})",
+       "/walls/0/region", "overlaps body 'column'"},
+      {R"({"walls": [ { "name": "w", "contact": "sticky", "region": { "rectangle": [-0.15, -0.15, 0.35, 0.0] } } ]})",
+       "/walls/0/contact", "no_slip"},
+      {R"({"bodies": [ { "name": "c", "density": 2000, "material": { "model": "linear_elastic",
+          "parameters": { "G": 1e6, "nu": 0.3 } }, "region": { "rectangle": [0, 0, 0.21, 1.0] } } ], "walls": null})",
+       "/bodies/0/region/rectangle", "not a multiple of dx"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    geo::Json j = geo::parse_json_text(kColumn, "base");
+    j.merge_patch(geo::parse_json_text(c.patch, "patch"));
+    const std::string run = dir + "/bad" + std::to_string(k++) + ".json";
+    std::ofstream(run) << j.dump(1);
+    const ExeResult r = run_particles_exe("\"" + run + "\" -q -o \"" + dir + "/o\"", dir + "/log");
+    INFO(c.patch << "\n -> " << r.output);
+    CHECK(r.code == 1);
+    CHECK(r.output.find(run) != std::string::npos);
+    CHECK(r.output.find(c.path) != std::string::npos);
+    CHECK(r.output.find(c.text) != std::string::npos);
+  }
+}
