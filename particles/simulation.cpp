@@ -90,6 +90,7 @@ Simulation::Simulation(const RunConfig& config, problem::Problem pb)
   setup_dummy_normals();
   update_dummies(true);
   update_wave_speeds();
+  pb_.particles = problem::Particles{};  // copied into the engine's arrays; free the memory
 }
 
 void Simulation::setup_particles() {

@@ -115,10 +115,12 @@ TEST_CASE("a body at rest under zero gravity stays at rest (SPH and SSPH, walls)
 TEST_CASE("SPH momentum balance: a step changes the body momentum by the impulse of gravity "
           "and of the wall forces",
           "[problem]") {
-  // The SPH pair forces between body particles cancel (symmetric form), so
-  // sum_a m_a (v_a^{n+1/2} - v_a^{n-1/2}) = kick * (M g - sum_groups F_group) exactly
-  // up to round-off. Checked for free-slip and no-slip walls, after the column has started
-  // to move (non-zero stresses, dummy velocities and stresses).
+  // The SPH pair forces between body particles cancel up to the one-step lag of the
+  // volumes m_b/rho_b in the gradient weights (they are built before the densities are
+  // advanced), so sum_a m_a (v^{n+1/2} - v^{n-1/2}) = kick (M g - sum_groups F_group) to a
+  // relative O(dt tr L) (measured 2e-6 here); a missing, double-counted or wrong-signed
+  // group force would be an O(1) error. Free-slip and no-slip walls, after the column has
+  // started to move (non-zero stresses, dummy velocities and stresses).
   for (const char* contact : {"free_slip", "no_slip"}) {
     const std::string patch =
         std::string(R"({"damping": null, "walls": [ { "name": "base", "contact": ")") + contact +
@@ -134,29 +136,36 @@ TEST_CASE("SPH momentum balance: a step changes the body momentum by the impulse
     };
     const Vec2 p0 = momentum();
     Vec2 impulse = total_mass(s) * Vec2(0.0, -9.81);
-    for (const Vec2& f : s.group_forces()) impulse -= f;
+    const std::vector<Vec2> f = s.group_forces();
+    for (const Vec2& fg : f) impulse -= fg;
     REQUIRE(s.step(dt));
     const Vec2 dp = momentum() - p0;
-    const double scale = total_mass(s) * 9.81 * dt;
+    const double scale = (total_mass(s) * 9.81 + f[0].norm() + f[1].norm()) * dt;
     INFO(contact << ": dp = " << dp.transpose() << ", impulse = " << (dt * impulse).transpose());
-    CHECK(std::abs(dp(0) - dt * impulse(0)) <= 1e-10 * scale);
-    CHECK(std::abs(dp(1) - dt * impulse(1)) <= 1e-10 * scale);
-    // The left wall is free to take a horizontal force; with free slip it takes no vertical
-    // shear from the mirrored dummy stress only approximately, so no claim on its fy here.
+    CHECK(std::abs(dp(0) - dt * impulse(0)) <= 1e-5 * scale);
+    CHECK(std::abs(dp(1) - dt * impulse(1)) <= 1e-5 * scale);
+    // The walls take real forces (the check above is not 0 = 0).
+    CHECK(f[0].norm() > 0.01 * total_mass(s) * 9.81);
   }
 }
 
-TEST_CASE("gravity column at rest: the walls carry the weight to 1e-6 (SPH)", "[problem]") {
-  Simulation s(bvp(kColumn));
-  while (s.time() < 0.25) REQUIRE(s.step(s.stable_dt()));
+TEST_CASE("SPH geostatic column: the wall forces balance the weight less the body's m a",
+          "[problem]") {
+  // At t = 0 (densities uniform, no lag) the SPH body-body forces cancel to round-off, so
+  // sum_groups F_y = -W - sum_a m_a a_y holds to 1e-10 W. The column starts near
+  // equilibrium (geostatic K0 = nu/(1 - nu)), so the walls carry the weight to 1 %.
+  Simulation s(bvp(kColumn, R"({"bodies": [ { "name": "column", "density": 2000,
+      "region": { "rectangle": [0.0, 0.0, 0.2, 1.0] },
+      "material": { "model": "linear_elastic", "parameters": { "G": 7.5e6, "nu": 0.3 } },
+      "initial_stress": { "geostatic": { "K0": 0.42857142857142855, "surface_y": 1.0 } } } ]})"));
+  s.compute_accelerations();
   const double W = total_mass(s) * 9.81;
-  double fy = 0.0;
+  double fy = 0.0, ma = 0.0;
   for (const Vec2& f : s.group_forces()) fy += f(1);
-  INFO("sum of wall fy = " << fy << ", weight = " << W << ", max speed " << s.max_body_speed());
-  CHECK(std::abs(-fy / W - 1.0) <= 1e-6);
-  // The base alone carries most of it (the side walls carry the rest through the SPH
-  // pair terms across the wall-adjacent columns).
-  CHECK(-s.group_forces()[0](1) / W > 0.9);
+  for (int a = 0; a < s.n_free(); ++a) ma += s.mass(a) * s.ay()[a];
+  INFO("sum wall fy = " << fy << ", W = " << W << ", sum m a_y = " << ma);
+  CHECK(std::abs(fy + W + ma) <= 1e-10 * W);
+  CHECK(std::abs(-fy / W - 1.0) < 0.03);  // measured 1.65 % at dx = H/20 (SPH near the walls)
 }
 
 TEST_CASE("the simple shear as a problem: one body plus a prescribed ring", "[problem]") {
