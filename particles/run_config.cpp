@@ -72,6 +72,9 @@ void read_options(ObjectReader& o, RunConfig& c, Json& out) {
   if (op.ke_floor < 0.0) o.fail("ke_floor", "must be >= 0");
   op.threads = o.integer("threads", 0);
   if (op.threads < 0) o.fail("threads", "must be >= 0");
+  Json stab_out;
+  read_stabilisation(o, op.stab, stab_out, c.method == Method::sph,
+                     op.divergence == DivergenceForm::sum);
   o.finish();
   static const char* div[] = {"sum", "difference"};
   static const char* cfg[] = {"current", "reference"};
@@ -98,6 +101,7 @@ void read_options(ObjectReader& o, RunConfig& c, Json& out) {
          {"ke_limit", op.ke_limit},
          {"ke_floor", op.ke_floor},
          {"threads", op.threads}};
+  if (op.stab.kernel_correction || op.stab.as_epsilon > 0.0) out.update(stab_out);
 }
 
 }  // namespace

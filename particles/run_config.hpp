@@ -9,6 +9,7 @@
 #include "models/material.hpp"
 #include "models/objective_rate.hpp"
 #include "particles/kernel.hpp"
+#include "particles/stabilisation.hpp"
 
 namespace geo::particles {
 
@@ -74,6 +75,7 @@ struct Options {
   double ke_limit = 100.0;  ///< runaway: fluctuation KE > ke_limit * homogeneous KE
   double ke_floor = 0.0;    ///< absolute floor of the runaway limit [energy/thickness]
   int threads = 0;          ///< OpenMP threads (0: library default)
+  Stabilisation stab;       ///< kernel correction, artificial stress (stabilisation.hpp)
 };
 
 struct RunConfig {

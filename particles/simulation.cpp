@@ -9,6 +9,7 @@
 #include "common/output.hpp"
 #include "models/objective_rate.hpp"
 #include "particles/problem/simple_shear.hpp"
+#include "particles/stabilisation.hpp"
 
 namespace geo::particles {
 
@@ -154,6 +155,9 @@ void Simulation::setup_particles() {
   sxx_.resize(n);
   syy_.resize(n);
   sxy_.resize(n);
+  as_on_ = cfg_.options.stab.as_epsilon > 0.0;
+  if (as_on_)
+    for (auto* v : {&as_xx_, &as_yy_, &as_xy_}) v->assign(n, 0.0);
   for (std::size_t p = 0; p < n; ++p) refresh_momentum_stress(static_cast<int>(p));
   cond_.assign(n, kNaN);
   cond_pending_.assign(n, 0);
@@ -258,6 +262,7 @@ void Simulation::build_operators(const std::vector<double>& px, const std::vecto
             g0[k] = f * rx[k];
             g1[k] = f * ry[k];
           }
+          if (cfg_.options.stab.kernel_correction) correct_kernel_gradient(n, rx, ry, g0, g1);
           cond_[a] = kNaN;
           mode_[a] = kSolveSecondOrder;
           continue;
@@ -473,6 +478,21 @@ Vec2 Simulation::acceleration(int a, int only) const {
     axa /= ra;
     aya /= ra;
   }
+  if (as_on_) {
+    // Artificial stress (Gray, Monaghan & Swift 2001): sum_b rho_b f_ab^n (R_a + R_b) . G_ab
+    // (m_b grad_a W_ab = rho_b G_ab), f_ab = W(r_ab) / W(dx).
+    const double n_exp = cfg_.options.stab.as_n, inv_wdp = 1.0 / kernel_.value(dx_);
+    for (int k = 0; k < nb_count_[a]; ++k) {
+      const int b = nb_idx_[off + k];
+      if constexpr (kOnly)
+        if (group_[b] != only) continue;
+      const double r = std::hypot(x_[b] - x_[a], y_[b] - y_[a]);
+      const double f = rho_[b] * std::pow(kernel_.value(r) * inv_wdp, n_exp);
+      const double gx = nb_gx_[off + k], gy = nb_gy_[off + k];
+      axa += f * ((as_xx_[a] + as_xx_[b]) * gx + (as_xy_[a] + as_xy_[b]) * gy);
+      aya += f * ((as_xy_[a] + as_xy_[b]) * gx + (as_yy_[a] + as_yy_[b]) * gy);
+    }
+  }
   if (av) {
     // Monaghan (1992) artificial viscosity Pi_ab, added as -sum_b rho_b Pi_ab G_ab.
     for (int k = 0; k < nb_count_[a]; ++k) {
@@ -583,6 +603,12 @@ void Simulation::refresh_momentum_stress(int p) {
   sxx_[p] = s(0, 0) + 2.0 * eta * L(0, 0);
   syy_[p] = s(1, 1) + 2.0 * eta * L(1, 1);
   sxy_[p] = s(0, 1) + eta * (L(0, 1) + L(1, 0));
+  if (as_on_) {
+    const Mat2 R = artificial_stress(s(0, 0), s(1, 1), s(0, 1), rho_[p], cfg_.options.stab.as_epsilon);
+    as_xx_[p] = R(0, 0);
+    as_yy_[p] = R(1, 1);
+    as_xy_[p] = R(0, 1);
+  }
 }
 
 void Simulation::fail(int particle, const std::string& reason) {

@@ -224,6 +224,9 @@ class Simulation {
   mutable bool signal_speed_valid_ = false;
   /// In-plane stress in the momentum equation: material stress + 2 eta D (compact copy).
   std::vector<double> sxx_, syy_, sxy_;
+  /// Artificial stress R of each particle (stabilisation.hpp), when as_on_.
+  bool as_on_ = false;
+  std::vector<double> as_xx_, as_yy_, as_xy_;
   void refresh_momentum_stress(int p);
   std::vector<models::State> state_;
   std::vector<Mat2> F_, F_new_, L_A_, L_;
