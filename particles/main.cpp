@@ -47,6 +47,15 @@ options (defaults = the paper's formulation):
                    exceeds ke_limit x the homogeneous kinetic energy (+ ke_floor)
   ke_floor         0
   threads          0 (OpenMP default)
+  kernel_correction false (SPH: Bonet & Lok corrected gradient)
+  artificial_stress {epsilon, n} (Gray, Monaghan & Swift 2001; sum form; off)
+
+A run file with "bodies" is a boundary-value problem (docs/interface.md, "Boundary-value
+run file"): dx, gravity, bodies [{name, region {rectangle | polygon}, material, density,
+initial_stress}], walls [{name, region, contact, density}], prescribed [{name, region,
+velocity, contact, density, release_time}], damping {type, alpha, until},
+end {time, rest {max_speed, ke_ratio, after}}, output {every_time, snapshots, probes},
+time_step, options; outputs history.csv, snapshots, final_particles.csv, meta.json.
 
 )";
 
