@@ -245,3 +245,26 @@ TEST_CASE("bad boundary-value input: exit 1 with the JSON path", "[problem][exe]
     CHECK(r.output.find(c.text) != std::string::npos);
   }
 }
+
+TEST_CASE("prescribed groups: affine motion, reaction against the body, release", "[problem]") {
+  // A footing pressed into the column top at constant speed, released at t = 2e-3 s.
+  const RunConfig c = bvp(kColumn, R"({"gravity": [0, 0], "damping": null,
+      "prescribed": [ { "name": "footing", "region": { "rectangle": [0.05, 1.0, 0.15, 1.15] },
+                        "velocity": [0.0, -0.5], "release_time": 0.002 } ]})");
+  Simulation s(c);
+  const int n0 = s.n_total();
+  int first = -1;
+  for (int p = 0; p < s.n_total(); ++p)
+    if (s.kind(p) == problem::Kind::prescribed && first < 0) first = p;
+  REQUIRE(first >= 0);
+  CHECK(s.n_total() - first == 2 * 3);  // 0.1 x 0.15 at dx = 0.05
+  while (s.time() < 0.0015) REQUIRE(s.step(s.stable_dt()));
+  CHECK(s.y()[first] == Approx(s.Y()[first] - 0.5 * s.time()).epsilon(1e-12));
+  CHECK(s.x()[first] == s.X()[first]);
+  // The body resists the footing: it pushes the footing up (positive fy on the group).
+  const int g = s.group(first);
+  CHECK(s.group_forces()[g](1) > 0.0);
+  while (s.time() < 0.0025) REQUIRE(s.step(s.stable_dt()));
+  CHECK(s.n_total() == n0 - 6);  // released: removed from the simulation
+  CHECK(s.group_forces()[g].norm() == 0.0);
+}
