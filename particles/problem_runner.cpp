@@ -56,9 +56,10 @@ std::vector<double> history_row(const Simulation& sim, const std::vector<int>& p
     row.insert(row.end(), {sim.x()[p], sim.y()[p], sim.vx()[p], sim.vy()[p], s(0, 0), s(1, 1),
                            s(0, 1), models::mean_pressure(s), models::von_mises(s)});
   }
-  row.insert(row.end(), {static_cast<double>(sim.steps()), sim.steps() ? sim.last_dt() : kNaN,
-                         d.cond_max, static_cast<double>(d.n_fallback),
-                         static_cast<double>(d.neighbors_min), static_cast<double>(d.neighbors_max)});
+  row.insert(row.end(),
+             {static_cast<double>(sim.steps()), sim.steps() ? sim.last_dt() : kNaN, d.cond_max,
+              static_cast<double>(d.n_fallback), static_cast<double>(d.neighbors_min),
+              static_cast<double>(d.neighbors_max)});
   return row;
 }
 
@@ -118,8 +119,8 @@ void write_snapshot(const Simulation& sim, const std::string& path) {
 
 void write_final_particles(const Simulation& sim, const std::string& path) {
   const std::vector<std::string> names = output_names(sim.problem());
-  std::vector<std::string> cols = {"body", "x",      "y",      "X",      "Y",      "vx", "vy",
-                                   "sig_xx", "sig_yy", "sig_zz", "sig_xy", "p",      "q"};
+  std::vector<std::string> cols = {"body",   "x",      "y",      "X",      "Y", "vx", "vy",
+                                   "sig_xx", "sig_yy", "sig_zz", "sig_xy", "p", "q"};
   cols.insert(cols.end(), names.begin(), names.end());
   CsvTable t(cols);
   std::vector<double> tmp;
@@ -241,15 +242,16 @@ RunSummary run_problem(const RunConfig& cfg, const std::string& out_dir, bool qu
     conv["probes"] = "nearest body particle to the point in the reference configuration";
     m["conventions"] = conv;
     m["probes"] = probe_meta;
-    m["particles"] = {{"body", sim.n_free()},
-                      {"wall", n_wall},
-                      {"prescribed", n_presc},
-                      {"total", static_cast<int>(pb.particles.size())},
-                      {"body_mass", body_mass},
-                      {"dx", sim.dx()},
-                      {"h", sim.h()},
-                      {"support_radius", sim.kernel().support()},
-                      {"neighbors_initial", {{"min", d0.neighbors_min}, {"max", d0.neighbors_max}}}};
+    m["particles"] = {
+        {"body", sim.n_free()},
+        {"wall", n_wall},
+        {"prescribed", n_presc},
+        {"total", static_cast<int>(pb.particles.size())},
+        {"body_mass", body_mass},
+        {"dx", sim.dx()},
+        {"h", sim.h()},
+        {"support_radius", sim.kernel().support()},
+        {"neighbors_initial", {{"min", d0.neighbors_min}, {"max", d0.neighbors_max}}}};
     m["time_step"] = {{"initial", dt0},
                       {"min", std::isfinite(dt_min) ? dt_min : dt0},
                       {"max", dt_max > 0 ? dt_max : dt0},

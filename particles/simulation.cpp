@@ -116,9 +116,9 @@ void Simulation::setup_particles() {
   mat_.resize(n_total_);
   for (int p = 0; p < n_total_; ++p) {
     const int g = group_[p];
-    mat_[p] = body_[p] >= 0 ? body_[p]
-                            : (g >= 0 && pb_.groups[g].material_body >= 0 ? pb_.groups[g].material_body
-                                                                          : 0);
+    mat_[p] = body_[p] >= 0
+                  ? body_[p]
+                  : (g >= 0 && pb_.groups[g].material_body >= 0 ? pb_.groups[g].material_body : 0);
   }
   normal_.assign(n_total_, Vec2::Zero());
   const std::size_t n = n_total_;
@@ -574,7 +574,8 @@ double Simulation::stable_dt() const {
   // Gravity: dt <= 0.25 sqrt(h/|g|) (docs/particles.md §6, force criterion); explicit
   // viscous damping: dt <= 1/alpha (the damped kick is stable for alpha dt < 2).
   if (has_gravity_) dt = std::min(dt, 0.25 * std::sqrt(kernel_.h() / gravity_.norm()));
-  if (pb_.damping.alpha > 0.0 && time_ < pb_.damping.until) dt = std::min(dt, 1.0 / pb_.damping.alpha);
+  if (pb_.damping.alpha > 0.0 && time_ < pb_.damping.until)
+    dt = std::min(dt, 1.0 / pb_.damping.alpha);
   if (cfg_.max_dt > 0.0) dt = std::min(dt, cfg_.max_dt);
   return dt;
 }
@@ -604,7 +605,8 @@ void Simulation::refresh_momentum_stress(int p) {
   syy_[p] = s(1, 1) + 2.0 * eta * L(1, 1);
   sxy_[p] = s(0, 1) + eta * (L(0, 1) + L(1, 0));
   if (as_on_) {
-    const Mat2 R = artificial_stress(s(0, 0), s(1, 1), s(0, 1), rho_[p], cfg_.options.stab.as_epsilon);
+    const Mat2 R =
+        artificial_stress(s(0, 0), s(1, 1), s(0, 1), rho_[p], cfg_.options.stab.as_epsilon);
     as_xx_[p] = R(0, 0);
     as_yy_[p] = R(1, 1);
     as_xy_[p] = R(0, 1);
@@ -860,7 +862,7 @@ bool Simulation::advance(double dt, double t1) {
     vy_[p] = g.v0(1) + (g.L(1, 0) * dX + g.L(1, 1) * dY);
   }
   if (n_dummy_end_ > n_free_) update_dummies(false);
-  // 3-4. L_A with the operator at x^n, and the drift (L_A reads no position).
+    // 3-4. L_A with the operator at x^n, and the drift (L_A reads no position).
 #pragma omp parallel for if (parallel_) schedule(static)
   for (int a = 0; a < n_op_; ++a) {
     L_A_[a] = velocity_gradient(a);
@@ -935,8 +937,8 @@ bool Simulation::advance(double dt, double t1) {
       if (g.stress != problem::GroupStress::homogeneous) continue;
       const Mat2 Fh_n = Mat2::Identity() + time_ * g.L, Fh_1 = Mat2::Identity() + t1 * g.L;
       const models::StepResult r =
-          models::objective_advance(*models_[g.material_body], kind, bstates_[gi],
-                                    embed(g.L, 0.0), embed(Fh_n, 1.0), embed(Fh_1, 1.0), dt);
+          models::objective_advance(*models_[g.material_body], kind, bstates_[gi], embed(g.L, 0.0),
+                                    embed(Fh_n, 1.0), embed(Fh_1, 1.0), dt);
       if (r.status != models::Status::ok) {
         for (int a = 0; a < n_op_; ++a) rho_[a] = rho_next_[a];
         time_ = t1;
@@ -1018,8 +1020,8 @@ bool Simulation::advance(double dt, double t1) {
   if (!pb_.simple_shear) {
     // No reference field: only the absolute limit ke_floor (if set) applies.
     if (cfg_.options.ke_floor > 0.0 && d.kinetic_energy > cfg_.options.ke_floor) {
-      fail(-1, "runaway kinetic energy: " + format_double(d.kinetic_energy) +
-                   " above ke_floor (" + format_double(cfg_.options.ke_floor) + ")");
+      fail(-1, "runaway kinetic energy: " + format_double(d.kinetic_energy) + " above ke_floor (" +
+                   format_double(cfg_.options.ke_floor) + ")");
       return false;
     }
     return true;

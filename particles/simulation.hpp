@@ -200,12 +200,12 @@ class Simulation {
   RunConfig cfg_;
   problem::Problem pb_;
   models::ModelPtr model_;
-  std::vector<models::ModelPtr> models_;  ///< per body
+  std::vector<models::ModelPtr> models_;                                   ///< per body
   std::vector<std::shared_ptr<const GreenNaghdiPlaneUpdate>> gn_updates_;  ///< per body
   std::vector<problem::Kind> kind_;
   std::vector<int> body_, group_, mat_;
-  std::vector<double> m_, rho0p_;  ///< mass and initial density per particle
-  std::vector<Vec2> normal_;        ///< dummy particles: unit normal into the body
+  std::vector<double> m_, rho0p_;       ///< mass and initial density per particle
+  std::vector<Vec2> normal_;            ///< dummy particles: unit normal into the body
   std::vector<models::State> bstates_;  ///< per group: homogeneous state (if any)
   int n_dummy_end_ = 0;
   Vec2 gravity_ = Vec2::Zero();
@@ -230,7 +230,7 @@ class Simulation {
   void refresh_momentum_stress(int p);
   std::vector<models::State> state_;
   std::vector<Mat2> F_, F_new_, L_A_, L_;
-  std::vector<double> theta_;                                ///< polar_angle(F_[p]) [rad]
+  std::vector<double> theta_;  ///< polar_angle(F_[p]) [rad]
   /// SSPH, current configuration: the 1-norm condition estimate of K is deferred when a
   /// bound proves K regular enough (ssph_operator.hpp), and computed (bit-identically, from
   /// the same neighbour table and positions) only when cond() or diagnostics() is asked.

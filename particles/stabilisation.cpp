@@ -7,15 +7,15 @@ namespace geo::particles {
 void read_stabilisation(ObjectReader& o, Stabilisation& s, Json& out, bool sph, bool sum_form) {
   s.kernel_correction = o.boolean("kernel_correction", false);
   if (s.kernel_correction && !sph)
-    o.fail("kernel_correction", "applies to method \"sph\" only (SSPH weights are already "
-                                "first-order consistent)");
+    o.fail("kernel_correction",
+           "applies to method \"sph\" only (SSPH weights are already "
+           "first-order consistent)");
   out["kernel_correction"] = s.kernel_correction;
   if (o.has("artificial_stress")) {
     ObjectReader a = o.object("artificial_stress");
     s.as_epsilon = a.number("epsilon");
     s.as_n = a.number("n", 4.0);
-    if (!(s.as_epsilon >= 0.0) || !std::isfinite(s.as_epsilon))
-      a.fail("epsilon", "must be >= 0");
+    if (!(s.as_epsilon >= 0.0) || !std::isfinite(s.as_epsilon)) a.fail("epsilon", "must be >= 0");
     if (!(s.as_n > 0.0) || !std::isfinite(s.as_n)) a.fail("n", "must be > 0");
     a.finish();
     if (s.as_epsilon > 0.0 && !sum_form)

@@ -10,8 +10,9 @@
 ///    R'_i = -epsilon sigma'_i / rho_a^2 for a tensile principal stress sigma'_i > 0, else 0;
 ///    added to the SPH sum form as sum_b m_b f_ab^n (R_a + R_b) . grad_a W_ab,
 ///    f_ab = W(r_ab) / W(dx) (the initial spacing).
-#include "common/json_input.hpp"
 #include <Eigen/Dense>
+
+#include "common/json_input.hpp"
 
 namespace geo::particles {
 

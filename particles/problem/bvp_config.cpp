@@ -91,8 +91,7 @@ RunConfig parse_bvp_config(const Json& json, const std::string& file) {
   const double rows_needed = c.method == Method::ssph ? 2.0 : 1.0;
   if (kern.support() <= rows_needed * (1.0 + 1e-12))
     r.fail("h_over_dx", "too small: the support must exceed " + format_double(rows_needed) +
-                            " dx (h_over_dx > " + format_double(rows_needed / kern.kappa()) +
-                            ")");
+                            " dx (h_over_dx > " + format_double(rows_needed / kern.kappa()) + ")");
   if (c.h_over_dx > 6.0) r.fail("h_over_dx", "must not exceed 6");
   const double dx = positive(r, "dx");
   pb->dx = dx;
@@ -356,8 +355,7 @@ RunConfig parse_bvp_config(const Json& json, const std::string& file) {
   c.material = pb->bodies[0].material;
   c.density = pb->bodies[0].density;
   for (std::size_t k = 1; k < pb->bodies.size(); ++k)
-    c.material.warnings.insert(c.material.warnings.end(),
-                               pb->bodies[k].material.warnings.begin(),
+    c.material.warnings.insert(c.material.warnings.end(), pb->bodies[k].material.warnings.begin(),
                                pb->bodies[k].material.warnings.end());
   c.resolved = json;
   c.resolved["schema_version"] = 1;

@@ -45,7 +45,7 @@ struct Group {
   Vec2 x0 = Vec2::Zero();
   /// Time at which the group is removed (a gate); infinity: never.
   double release_time = std::numeric_limits<double>::infinity();
-  double density = 0.0;  ///< dummy particles' density (mass = density dx^2)
+  double density = 0.0;   ///< dummy particles' density (mass = density dx^2)
   std::string json_path;  ///< for messages
 };
 
@@ -54,9 +54,9 @@ struct Group {
 struct Particles {
   std::vector<double> X, Y;
   std::vector<Kind> kind;
-  std::vector<int> body;   ///< body index (-1 for wall / prescribed)
-  std::vector<int> group;  ///< group index (-1 for body particles)
-  std::vector<int> li, lj;  ///< lattice indices within the region (labels only)
+  std::vector<int> body;     ///< body index (-1 for wall / prescribed)
+  std::vector<int> group;    ///< group index (-1 for body particles)
+  std::vector<int> li, lj;   ///< lattice indices within the region (labels only)
   std::vector<double> mass;  ///< per unit thickness
   std::vector<double> rho0;
   std::vector<models::State> initial;
@@ -92,10 +92,10 @@ struct Problem {
   double shear_rate = 0.0;
   // Run control of boundary-value problems (time based).
   double end_time = 0.0;
-  double rest_speed = 0.0;      ///< end when max body speed < rest_speed (0: off) ...
-  double rest_ke_ratio = 0.0;   ///< ... or KE < rest_ke_ratio * the run's max KE (0: off)
-  double rest_after = 0.0;      ///< the rest criteria apply from this time on
-  double every_time = 0.0;      ///< history row interval
+  double rest_speed = 0.0;     ///< end when max body speed < rest_speed (0: off) ...
+  double rest_ke_ratio = 0.0;  ///< ... or KE < rest_ke_ratio * the run's max KE (0: off)
+  double rest_after = 0.0;     ///< the rest criteria apply from this time on
+  double every_time = 0.0;     ///< history row interval
   std::vector<double> snapshot_times;
   int n_body() const;
 };

@@ -96,8 +96,7 @@ Region read_region(ObjectReader& parent, const std::string& key, double dx) {
     const std::size_t n = g.points.size();
     for (std::size_t a = 0; a < n; ++a)
       for (std::size_t b = a + 1; b < n; ++b)
-        if (segments_cross(g.points[a], g.points[(a + 1) % n], g.points[b],
-                           g.points[(b + 1) % n]))
+        if (segments_cross(g.points[a], g.points[(a + 1) % n], g.points[b], g.points[(b + 1) % n]))
           r.fail("polygon", "is self-intersecting (edges " + std::to_string(a) + " and " +
                                 std::to_string(b) + ")");
     if (!(g.area() > 0.0)) r.fail("polygon", "has zero area");

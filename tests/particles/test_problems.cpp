@@ -45,8 +45,7 @@ double total_mass(const Simulation& s) {
 
 }  // namespace
 
-TEST_CASE("rectangles are filled cell-centred: count, positions, mass = rho * area",
-          "[problem]") {
+TEST_CASE("rectangles are filled cell-centred: count, positions, mass = rho * area", "[problem]") {
   const RunConfig c = bvp(kColumn);
   const problem::Particles& P = c.problem->particles;
   int n_body = 0;
@@ -112,9 +111,10 @@ TEST_CASE("a body at rest under zero gravity stays at rest (SPH and SSPH, walls)
   }
 }
 
-TEST_CASE("SPH momentum balance: a step changes the body momentum by the impulse of gravity "
-          "and of the wall forces",
-          "[problem]") {
+TEST_CASE(
+    "SPH momentum balance: a step changes the body momentum by the impulse of gravity "
+    "and of the wall forces",
+    "[problem]") {
   // The SPH pair forces between body particles cancel up to the one-step lag of the
   // volumes m_b/rho_b in the gradient weights (they are built before the densities are
   // advanced), so sum_a m_a (v^{n+1/2} - v^{n-1/2}) = kick (M g - sum_groups F_group) to a
@@ -125,7 +125,8 @@ TEST_CASE("SPH momentum balance: a step changes the body momentum by the impulse
     const std::string patch =
         std::string(R"({"damping": null, "walls": [ { "name": "base", "contact": ")") + contact +
         R"(", "region": { "rectangle": [-0.15, -0.15, 0.35, 0.0] } }, { "name": "left",
-        "contact": ")" + contact + R"(", "region": { "rectangle": [-0.15, 0.0, 0.0, 1.1] } } ]})";
+        "contact": ")" +
+        contact + R"(", "region": { "rectangle": [-0.15, 0.0, 0.0, 1.1] } } ]})";
     Simulation s(bvp(kColumn, patch));
     const double dt = s.stable_dt();
     for (int k = 0; k < 50; ++k) REQUIRE(s.step(dt));
