@@ -5,6 +5,7 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "particles/problem/bvp_config.hpp"
 
 namespace geo::particles {
 
@@ -71,6 +72,9 @@ void read_options(ObjectReader& o, RunConfig& c, Json& out) {
   if (op.ke_floor < 0.0) o.fail("ke_floor", "must be >= 0");
   op.threads = o.integer("threads", 0);
   if (op.threads < 0) o.fail("threads", "must be >= 0");
+  Json stab_out;
+  read_stabilisation(o, op.stab, stab_out, c.method == Method::sph,
+                     op.divergence == DivergenceForm::sum);
   o.finish();
   static const char* div[] = {"sum", "difference"};
   static const char* cfg[] = {"current", "reference"};
@@ -97,9 +101,12 @@ void read_options(ObjectReader& o, RunConfig& c, Json& out) {
          {"ke_limit", op.ke_limit},
          {"ke_floor", op.ke_floor},
          {"threads", op.threads}};
+  if (op.stab.kernel_correction || op.stab.as_epsilon > 0.0) out.update(stab_out);
 }
 
 }  // namespace
+
+void read_run_options(ObjectReader& o, RunConfig& c, Json& out) { read_options(o, c, out); }
 
 RunConfig parse_run_config(const Json& json, const std::string& file) {
   if (!json.is_object()) throw InputError(file, "/", "expected a JSON object");
@@ -243,6 +250,7 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
 
 RunConfig read_run_config(const std::string& file) {
   const Json j = load_json_file(file);
+  if (j.is_object() && j.contains("bodies")) return problem::parse_bvp_config(j, file);
   return parse_run_config(j, file);
 }
 
