@@ -1,10 +1,17 @@
 #pragma once
 /// Error types shared by every component; executables map them to exit codes
 /// (InputError -> 1, IoError -> 3; see docs/interface.md).
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
 namespace geo {
+
+/// Lengths of the parts of an InputError's what(): longer ones are cut ("... (N bytes)") and
+/// control characters are shown as \xNN, so a hostile input never floods standard error.
+inline constexpr std::size_t kMaxMessageFileChars = 512;
+inline constexpr std::size_t kMaxMessagePathChars = 256;
+inline constexpr std::size_t kMaxMessageChars = 1024;
 
 /// Invalid input. `file` may be empty while the error travels up; the reader that
 /// knows the file fills it in. what() is "file: /json/path: message".

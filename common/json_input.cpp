@@ -1,6 +1,12 @@
 #include "common/json_input.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -40,27 +46,177 @@ std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::si
 
 }  // namespace
 
-Json parse_json_text(const std::string& text, const std::string& name) {
-  try {
-    return Json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const Json::parse_error& e) {
-    // e.byte is one past the offending character.
-    const auto [line, col] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    const auto p = what.find("syntax error");
-    std::ostringstream msg;
-    msg << "malformed JSON at line " << line << ", column " << col;
-    if (p != std::string::npos) msg << " (" << what.substr(p) << ")";
-    throw InputError(name, "", msg.str());
+namespace {
+
+/// Builds the document from SAX events, with the checks nlohmann's DOM parser lacks: a bound on
+/// the nesting depth (destruction and dump() recurse), duplicate keys (the DOM keeps the last)
+/// and the JSON path of a number that overflows a double.
+class BoundedSax {
+ public:
+  explicit BoundedSax(std::string name) : name_(std::move(name)) {}
+
+  bool null() { return put(Json(nullptr)); }
+  bool boolean(bool v) { return put(Json(v)); }
+  bool number_integer(Json::number_integer_t v) { return put(Json(v)); }
+  bool number_unsigned(Json::number_unsigned_t v) { return put(Json(v)); }
+  bool number_float(Json::number_float_t v, const std::string&) { return put(Json(v)); }
+  bool string(std::string& v) { return put(Json(std::move(v))); }
+  bool binary(Json::binary_t&) { return fail_here("binary values are not JSON"); }
+  bool start_object(std::size_t) { return open(Json::object()); }
+  bool start_array(std::size_t) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(std::string& k) {
+    Frame& f = stack_.back();
+    if (f.value->contains(k)) {
+      f.key = k;
+      return fail_here("duplicate key (each key may appear once in an object)");
+    }
+    f.key = std::move(k);
+    return true;
   }
+  bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& e) {
+    const std::string what = e.what();
+    if (e.id == 406) {  // out_of_range: number overflow parsing '1e999'
+      const auto p = what.find("number overflow");
+      message_ = (p == std::string::npos ? what : what.substr(p)) +
+                 ": the number does not fit a double";
+      path_ = path() + (stack_.empty() ? "" : "/" + pending_segment());
+    } else {
+      syntax_byte_ = byte;
+      const auto p = what.find("syntax error");
+      syntax_ = p == std::string::npos ? what : what.substr(p);
+    }
+    return false;
+  }
+  /// Byte offset (one past the offending character) and text of a syntax error.
+  std::size_t syntax_byte() const { return syntax_byte_; }
+  const std::string& syntax() const { return syntax_; }
+
+  Json& result() { return root_; }
+  bool failed() const { return !message_.empty(); }
+  InputError error() const { return InputError(name_, path_.empty() ? "/" : path_, message_); }
+
+ private:
+  struct Frame {
+    Json* value;
+    std::string key;     ///< current key (objects)
+    std::size_t n = 0;   ///< elements so far (arrays)
+  };
+
+  std::string pending_segment() const {
+    const Frame& f = stack_.back();
+    return f.value->is_object() ? f.key : std::to_string(f.n);
+  }
+  std::string path() const {
+    std::string p;
+    for (std::size_t i = 0; i + 1 < stack_.size(); ++i) {
+      const Frame& f = stack_[i];
+      p += "/" + (f.value->is_object() ? f.key : std::to_string(f.n));
+    }
+    return p;
+  }
+  bool fail_here(const std::string& message) {
+    path_ = path() + (stack_.empty() ? "" : "/" + pending_segment());
+    message_ = message;
+    return false;
+  }
+  /// Inserts `v` where the parser is; returns the stored value.
+  Json* insert(Json&& v) {
+    if (stack_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Frame& f = stack_.back();
+    if (f.value->is_object()) return &((*f.value)[f.key] = std::move(v));
+    f.value->push_back(std::move(v));
+    return &f.value->back();
+  }
+  bool put(Json&& v) {
+    insert(std::move(v));
+    if (!stack_.empty() && stack_.back().value->is_array()) ++stack_.back().n;
+    return true;
+  }
+  bool open(Json&& v) {
+    if (stack_.size() >= kMaxJsonDepth)
+      return fail_here("nested deeper than " + std::to_string(kMaxJsonDepth) +
+                       " levels (the input limit)");
+    Json* p = insert(std::move(v));
+    stack_.push_back({p, "", 0});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    if (!stack_.empty() && stack_.back().value->is_array()) ++stack_.back().n;
+    return true;
+  }
+
+  std::string name_;
+  Json root_;
+  std::vector<Frame> stack_;
+  std::string message_, path_, syntax_;
+  std::size_t syntax_byte_ = 0;
+};
+
+}  // namespace
+
+Json parse_json_text(const std::string& text, const std::string& name) {
+  BoundedSax sax(name);
+  bool ok = false;
+  try {
+    ok = Json::sax_parse(text, &sax, Json::input_format_t::json, /*strict=*/true,
+                         /*ignore_comments=*/true);
+  } catch (const Json::exception& e) {  // not expected: sax_parse reports through parse_error()
+    throw InputError(name, "", std::string("malformed JSON (") + e.what() + ")");
+  }
+  if (ok) return std::move(sax.result());
+  if (sax.failed()) throw sax.error();
+  const auto [line, col] = line_column(text, sax.syntax_byte() > 0 ? sax.syntax_byte() - 1 : 0);
+  std::ostringstream msg;
+  msg << "malformed JSON at line " << line << ", column " << col;
+  if (!sax.syntax().empty()) msg << " (" << sax.syntax() << ")";
+  throw InputError(name, "", msg.str());
 }
 
 Json load_json_file(const std::string& filename) {
+  if (filename.find('\0') != std::string::npos)
+    throw InputError(filename.substr(0, filename.find('\0')), "",
+                     "the file name contains a NUL byte");
+  if (filename.empty()) throw InputError("\"\"", "", "empty file name");
+  struct stat st {};
+  if (::stat(filename.c_str(), &st) != 0) {
+    const int err = errno;
+    if (err == ENOENT || err == ENOTDIR || err == ENAMETOOLONG || err == ELOOP)
+      throw InputError(filename, "", std::string("cannot open file: ") + std::strerror(err));
+    throw IoError(filename + ": cannot read file: " + std::strerror(err));
+  }
+  if (!S_ISREG(st.st_mode))
+    throw InputError(filename, "",
+                     S_ISDIR(st.st_mode) ? "not a regular file (a folder)"
+                                         : "not a regular file (a device, pipe or socket)");
+  if (static_cast<std::uintmax_t>(st.st_size) > kMaxInputFileBytes)
+    throw InputError(filename, "",
+                     "file is " + std::to_string(st.st_size) + " bytes, larger than the limit of " +
+                         std::to_string(kMaxInputFileBytes) + " bytes (16 MiB)");
   std::ifstream in(filename, std::ios::binary);
-  if (!in) throw InputError(filename, "", "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_json_text(ss.str(), filename);
+  if (!in) throw IoError(filename + ": cannot read file: " + std::strerror(errno));
+  // Read at most one byte beyond the limit (the file may grow after stat).
+  std::string text(kMaxInputFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw IoError(filename + ": read failed");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxInputFileBytes)
+    throw InputError(filename, "", "file is larger than the limit of " +
+                                       std::to_string(kMaxInputFileBytes) + " bytes (16 MiB)");
+  return parse_json_text(text, filename);
+}
+
+std::string brief(const Json& value) {
+  // ASCII (ensure_ascii) first, so the cut never splits a UTF-8 sequence.
+  std::string s = value.dump(-1, ' ', /*ensure_ascii=*/true, Json::error_handler_t::replace);
+  if (s.size() > kMaxEchoChars)
+    s = s.substr(0, kMaxEchoChars) + "... (" + std::to_string(s.size()) + " characters)";
+  return s;
 }
 
 std::string closest_match(const std::string& key, const std::vector<std::string>& candidates) {
@@ -102,8 +258,10 @@ const Json& ObjectReader::get(const std::string& key, const char* type_name,
                               bool (*check)(const Json&)) {
   used_.insert(key);
   auto it = obj_.find(key);
-  if (it == obj_.end()) fail(key, "missing required key");
-  if (!check(*it)) fail(key, std::string("expected a ") + type_name + ", got " + json_type_name(*it));
+  if (it == obj_.end()) fail_missing(key);
+  if (!check(*it))
+    fail(key, std::string("expected a ") + type_name + ", got " + json_type_name(*it) +
+                  (it->is_primitive() ? " " + brief(*it) : ""));
   return *it;
 }
 
@@ -121,15 +279,38 @@ std::optional<double> ObjectReader::optional_number(const std::string& key) {
 }
 
 int ObjectReader::integer(const std::string& key) {
-  const Json& j = get(key, "integer", [](const Json& v) {
-    return v.is_number_integer() ||
-           (v.is_number_float() && v.get<double>() == static_cast<double>(static_cast<long>(v.get<double>())));
-  });
-  return static_cast<int>(j.get<double>());
+  return static_cast<int>(integer_in(key, INT_MIN, INT_MAX));
 }
 
 int ObjectReader::integer(const std::string& key, int fallback) {
   return has(key) ? integer(key) : (used_.insert(key), fallback);
+}
+
+long ObjectReader::integer_in(const std::string& key, long lo, long hi) {
+  const Json& j = get(key, "integer", [](const Json& v) { return v.is_number(); });
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (j.is_number_unsigned()) {  // exact integers: no conversion through double
+    const std::uint64_t u = j.get<std::uint64_t>();
+    if (!(hi >= 0 && u <= static_cast<std::uint64_t>(hi) &&
+          (lo <= 0 || u >= static_cast<std::uint64_t>(lo))))
+      fail(key, "must be an integer in " + range + ", got " + brief(j));
+    return static_cast<long>(u);
+  }
+  if (j.is_number_integer()) {
+    const std::int64_t i = j.get<std::int64_t>();
+    if (!(i >= lo && i <= hi)) fail(key, "must be an integer in " + range + ", got " + brief(j));
+    return static_cast<long>(i);
+  }
+  const double d = j.get<double>();
+  // Compare as doubles before any conversion (a cast of 1e300 to long is undefined).
+  if (!(d >= static_cast<double>(lo) && d <= static_cast<double>(hi)))
+    fail(key, "must be an integer in " + range + ", got " + brief(j));
+  if (d != std::floor(d)) fail(key, "expected an integer, got " + brief(j));
+  return static_cast<long>(d);
+}
+
+long ObjectReader::integer_in(const std::string& key, long lo, long hi, long fallback) {
+  return has(key) ? integer_in(key, lo, hi) : (used_.insert(key), fallback);
 }
 
 std::string ObjectReader::string(const std::string& key) {
@@ -146,7 +327,7 @@ std::string ObjectReader::choice(const std::string& key, const std::vector<std::
   if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + ("\"" + c + "\"");
-  std::string msg = "unknown value \"" + v + "\" (known: " + list + ")";
+  std::string msg = "unknown value " + brief(Json(v)) + " (known: " + list + ")";
   const std::string hint = closest_match(v, choices);
   if (!hint.empty()) msg += "; did you mean \"" + hint + "\"?";
   fail(key, msg);
@@ -177,6 +358,18 @@ const Json& ObjectReader::value(const std::string& key) {
 ObjectReader ObjectReader::object(const std::string& key) {
   const Json& j = get(key, "object", [](const Json& v) { return v.is_object(); });
   return ObjectReader(j, child_path(key), file_);
+}
+
+void ObjectReader::fail_missing(const std::string& key) const {
+  // A misspelled key displaces the key it was meant to be: name the unknown key first, with its
+  // hint, rather than the missing one (both are in the message).
+  for (auto it = obj_.begin(); it != obj_.end(); ++it) {
+    if (used_.count(it.key()) || it.key() == "comment") continue;
+    if (closest_match(it.key(), {key}) == key)
+      fail(it.key(), "unknown key; did you mean \"" + key + "\"? (\"" + key +
+                         "\" is required and missing)");
+  }
+  fail(key, "missing required key");
 }
 
 void ObjectReader::finish() const {

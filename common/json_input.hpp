@@ -10,12 +10,23 @@ namespace geo {
 
 using Json = nlohmann::json;
 
-/// Parses a JSON file (comments allowed). Malformed JSON -> InputError with line and column;
-/// an unreadable file -> InputError naming the file.
+/// Input limits (docs/interface.md, "Input limits").
+inline constexpr std::size_t kMaxInputFileBytes = 16u << 20;  ///< 16 MiB per JSON file
+inline constexpr std::size_t kMaxJsonDepth = 64;  ///< nested arrays/objects in one document
+inline constexpr std::size_t kMaxEchoChars = 80;  ///< a bad value is echoed up to this length
+
+/// Parses a JSON file (comments allowed). Exit-1 errors (InputError naming the file): a missing
+/// file, a name with a NUL byte, not a regular file, larger than kMaxInputFileBytes, and every
+/// error of parse_json_text. A file that exists but cannot be read -> IoError (exit 3).
 Json load_json_file(const std::string& filename);
 
-/// Parses JSON text; `name` is used in error messages.
+/// Parses JSON text; `name` is used in error messages. InputError for malformed JSON (line and
+/// column), nesting deeper than kMaxJsonDepth, a duplicate key in an object and a number that
+/// overflows a double (the last three with the JSON path).
 Json parse_json_text(const std::string& text, const std::string& name);
+
+/// A value for an error message: compact JSON, cut to kMaxEchoChars characters ("...").
+std::string brief(const Json& value);
 
 /// Closest candidate by edit distance, or "" when none is close.
 std::string closest_match(const std::string& key, const std::vector<std::string>& candidates);
@@ -36,8 +47,12 @@ class ObjectReader {
   double number(const std::string& key);
   double number(const std::string& key, double fallback);
   std::optional<double> optional_number(const std::string& key);
+  /// Integer in the range of int (a float with an integral value is accepted).
   int integer(const std::string& key);
   int integer(const std::string& key, int fallback);
+  /// Integer in [lo, hi]; the error names the range. Doubles beyond the range never wrap.
+  long integer_in(const std::string& key, long lo, long hi);
+  long integer_in(const std::string& key, long lo, long hi, long fallback);
   std::string string(const std::string& key);
   std::string string(const std::string& key, const std::string& fallback);
   /// `key` must be one of `choices`; the error lists them.
@@ -56,6 +71,9 @@ class ObjectReader {
   void finish() const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  /// A required key is missing: names an unread key that looks like a misspelling of it (at its
+  /// own path, with the hint) when there is one, else the missing key.
+  [[noreturn]] void fail_missing(const std::string& key) const;
 
  private:
   const Json& get(const std::string& key, const char* type_name, bool (*check)(const Json&));

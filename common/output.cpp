@@ -16,8 +16,23 @@ namespace fs = std::filesystem;
 
 namespace geo {
 
-void prepare_output_dir(const std::string& dir, bool overwrite) {
+namespace {
+
+/// True when `name` matches `pattern` (one optional '*' standing for any characters).
+bool matches(const std::string& name, const std::string& pattern) {
+  const auto star = pattern.find('*');
+  if (star == std::string::npos) return name == pattern;
+  const std::string pre = pattern.substr(0, star), post = pattern.substr(star + 1);
+  return name.size() >= pre.size() + post.size() && name.compare(0, pre.size(), pre) == 0 &&
+         name.compare(name.size() - post.size(), post.size(), post) == 0;
+}
+
+}  // namespace
+
+void prepare_output_dir(const std::string& dir, bool overwrite,
+                        const std::vector<std::string>& known_files) {
   std::error_code ec;
+  if (dir.empty()) throw IoError("empty output folder name");
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) throw IoError(dir + ": exists and is not a folder");
     if (!fs::is_empty(dir, ec) && !overwrite)
@@ -33,22 +48,46 @@ void prepare_output_dir(const std::string& dir, bool overwrite) {
     if (!out) throw IoError(dir + ": output folder is not writable");
   }
   fs::remove(probe, ec);
+  if (!overwrite) return;
+  // --overwrite: the files an earlier run of the program left (and temporary files of an
+  // interrupted write) go, so no stale file sits beside the new outputs.
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!entry.is_regular_file(ec)) continue;
+    const std::string name = entry.path().filename().string();
+    bool known = name.find(".tmp.") != std::string::npos;
+    for (const auto& pattern : known_files) known = known || matches(name, pattern);
+    if (known && !fs::remove(entry.path(), ec))
+      throw IoError(entry.path().string() + ": cannot remove the earlier run's file: " +
+                    ec.message());
+  }
 }
 
 void atomic_write(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  std::error_code ec;
+  bool written = false;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path + ": cannot write");
-    out << content;
-    out.flush();
-    if (!out) throw IoError(path + ": write failed");
+    if (out) {
+      out << content;
+      out.flush();
+      written = static_cast<bool>(out);
+      out.close();
+      written = written && !out.fail();
+    } else {
+      fs::remove(tmp, ec);
+      throw IoError(path + ": cannot write");
+    }
   }
-  std::error_code ec;
+  if (!written) {  // disk full, file size limit, ...: no half-written temporary stays behind
+    fs::remove(tmp, ec);
+    throw IoError(path + ": write failed (disk full?)");
+  }
   fs::rename(tmp, path, ec);
   if (ec) {
-    fs::remove(tmp, ec);
-    throw IoError(path + ": cannot rename temporary file");
+    std::error_code ec2;
+    fs::remove(tmp, ec2);
+    throw IoError(path + ": cannot rename temporary file: " + ec.message());
   }
 }
 

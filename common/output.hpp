@@ -7,11 +7,15 @@
 namespace geo {
 
 /// Creates `dir` (and parents). An existing non-empty folder is refused (IoError) unless
-/// `overwrite`. Throws IoError when it cannot be created or written.
-void prepare_output_dir(const std::string& dir, bool overwrite);
+/// `overwrite`; then the files of `dir` (not of sub-folders) that match one of `known_files`
+/// (names, one '*' wildcard allowed: "particles_*.vtp") and left-over "*.tmp.*" files are
+/// removed, so no output of an earlier run stays beside the new ones. Other files are kept.
+/// Throws IoError when it cannot be created, written or cleared.
+void prepare_output_dir(const std::string& dir, bool overwrite,
+                        const std::vector<std::string>& known_files = {});
 
 /// Writes `content` to `path` via a temporary file and rename, so a reader never sees a
-/// half-written file. Throws IoError.
+/// half-written file. Throws IoError; the temporary file is removed on every failure.
 void atomic_write(const std::string& path, const std::string& content);
 
 /// Shortest round-trip decimal form of x ("nan", "inf", "-inf" for non-finite values).

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
+#include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
 
@@ -33,6 +35,18 @@ int run_main(int argc, char** argv, const MainSpec& spec, const MainBody& body) 
   } catch (const IoError& e) {
     std::fprintf(stderr, "%s: %s\n", program, e.what());
     return kExitIo;
+  } catch (const nlohmann::json::exception& e) {
+    // A JSON value the readers did not check (a bug to fix where it is read, but never an
+    // abort): invalid input of the input file.
+    std::fprintf(stderr, "%s: %s: invalid input (unchecked JSON value): %s\n", program,
+                 cl.input.c_str(), e.what());
+    return kExitInput;
+  } catch (const std::bad_alloc&) {
+    // The readers estimate the memory a run needs and refuse it beforehand (exit 1 with the
+    // estimate); this is the safety net for an allocation that still fails before the run.
+    std::fprintf(stderr, "%s: %s: out of memory: the input asks for more memory than is "
+                 "available (docs/interface.md, \"Input limits\")\n", program, cl.input.c_str());
+    return kExitInput;
   } catch (const std::exception& e) {
     if (!spec.internal_error_exit) throw;
     std::fprintf(stderr, "%s: internal error: %s\n", program, e.what());

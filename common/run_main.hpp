@@ -33,8 +33,11 @@ struct MainSpec {
 using MainBody = std::function<int(const CommandLine&)>;
 
 /// Parses argv (a command-line error: the message, the usage and exit 1), prints the help for
-/// --help (exit 0), else runs `body`; InputError -> exit 1, IoError -> exit 3, any other
-/// std::exception -> spec.internal_error_exit.
+/// --help (exit 0), else runs `body`; InputError -> exit 1, IoError -> exit 3, an unchecked
+/// nlohmann::json exception -> exit 1 (naming the input file), std::bad_alloc -> exit 1 (out of
+/// memory before the run; runs report it as a breakdown themselves), any other std::exception
+/// -> spec.internal_error_exit. Command-line errors (also an empty or non-UTF-8 file or folder
+/// name, `-o ''`) -> exit 1.
 int run_main(int argc, char** argv, const MainSpec& spec, const MainBody& body);
 
 }  // namespace geo

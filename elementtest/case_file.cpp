@@ -11,6 +11,9 @@ namespace geo::elementtest {
 
 namespace {
 
+/// Most rows of one response.csv (docs/interface.md, "Input limits").
+constexpr long kMaxRows = 1000000;
+
 /// A 3x3 array of numbers at `key` of `r` (JSON arrays of rows).
 Mat3 read_matrix(ObjectReader& r, const std::string& key) {
   const Json& a = r.value(key);
@@ -19,7 +22,7 @@ Mat3 read_matrix(ObjectReader& r, const std::string& key) {
     ok = a[i].is_array() && a[i].size() == 3;
     for (std::size_t j = 0; ok && j < 3; ++j) ok = a[i][j].is_number();
   }
-  if (!ok) r.fail(key, "expected a 3x3 array of numbers (rows), got " + a.dump());
+  if (!ok) r.fail(key, "expected a 3x3 array of numbers (rows), got " + brief(a));
   Mat3 m;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m(i, j) = a[i][j].get<double>();
@@ -43,9 +46,7 @@ Stage read_stage(const Json& j, const std::string& path, const std::string& file
     s.fail(key, "the target p must be > 0 (compression positive), got " + format_double(st.end));
   if (st.path != PathKind::isotropic && !(std::abs(st.end) < 10.0))
     s.fail(key, "must lie in (-10, 10), got " + format_double(st.end));
-  st.outputs = s.integer("outputs", 100);
-  if (st.outputs < 1 || st.outputs > 10000000)
-    s.fail("outputs", "must be an integer in [1, 1e7], got " + std::to_string(st.outputs));
+  st.outputs = static_cast<int>(s.integer_in("outputs", 1, kMaxRows, 100));
   s.ignore("comment");
   s.finish();
   return st;
@@ -57,15 +58,11 @@ IntegratorOptions read_integrator(ObjectReader& r) {
   if (!(o.rtol > 0.0 && o.rtol < 0.1)) r.fail("rtol", "must lie in (0, 0.1)");
   o.atol = r.number("atol", o.atol);
   if (!(o.atol > 0.0)) r.fail("atol", "must be > 0");
-  const double ms = r.number("max_steps", static_cast<double>(o.max_steps));
-  if (!(ms >= 1.0 && ms <= 1e12 && ms == std::floor(ms)))
-    r.fail("max_steps", "must be a positive integer");
-  o.max_steps = static_cast<long>(ms);
+  o.max_steps = r.integer_in("max_steps", 1, 1000000000000L, o.max_steps);
   o.max_step_fraction = r.number("max_step_fraction", o.max_step_fraction);
   if (!(o.max_step_fraction > 0.0 && o.max_step_fraction <= 1.0))
     r.fail("max_step_fraction", "must lie in (0, 1]");
-  o.max_switches = r.integer("max_switches", o.max_switches);
-  if (o.max_switches < 0) r.fail("max_switches", "must be >= 0");
+  o.max_switches = static_cast<int>(r.integer_in("max_switches", 0, 1000000000L, o.max_switches));
   r.finish();
   return o;
 }
@@ -105,7 +102,13 @@ void read_restart(ObjectReader& r, Case& c) {
   }
   if (r.has("F")) {
     c.F0 = read_matrix(r, "F");
+    // A restart continues a run whose strains the stages bound by |value| < 10 (e^10 ~ 2e4):
+    // entries or a volume ratio far beyond that are not a state any run reaches.
+    if (!(c.F0.cwiseAbs().maxCoeff() <= 1e4))
+      r.fail("F", "entries must lie in [-1e4, 1e4], got " + brief(matrix_json(c.F0)));
     if (!(c.F0.determinant() > 0.0)) r.fail("F", "det F must be > 0");
+    if (!(c.F0.determinant() >= 1e-6 && c.F0.determinant() <= 1e6))
+      r.fail("F", "det F must lie in [1e-6, 1e6], got " + format_double(c.F0.determinant()));
   }
   r.finish();
   c.restarted = true;
@@ -135,8 +138,17 @@ Case read_case(const std::string& file) {
   const Json& loading = r.value("loading");
   if (!loading.is_array() || loading.empty())
     r.fail("loading", "expected a non-empty array of stages, got " + json_type_name(loading));
-  for (std::size_t i = 0; i < loading.size(); ++i)
+  long rows = 1;
+  for (std::size_t i = 0; i < loading.size(); ++i) {
     c.stages.push_back(read_stage(loading[i], "/loading/" + std::to_string(i), file));
+    rows += c.stages.back().outputs;
+    if (rows > kMaxRows)  // response.csv is kept in memory (about 0.4 kB a row)
+      throw InputError(file, "/loading/" + std::to_string(i) + "/outputs",
+                       "the stages ask for " + std::to_string(rows) + " rows (about " +
+                           std::to_string(rows * 400 / 1000000) +
+                           " MB in memory), more than the limit of " + std::to_string(kMaxRows) +
+                           " rows of response.csv");
+  }
 
   if (r.has("integrator")) {
     ObjectReader ir = r.object("integrator");

@@ -176,6 +176,17 @@ RunResult run_case(const Case& c, std::ostream* progress) {
     const double delta = st.end - rep.start;
     if (!(std::abs(delta) > 1e-12 * std::max(1.0, std::abs(st.end)))) {
       rep.skipped = true;
+      if (initial_row) {  // the contract's initial-state row, even when no stage moves
+        try {
+          ode.begin_stage(st.path, 1.0, t, F);
+          std::vector<double> y0(ode.size());
+          ode.pack(state, F, y0.data());
+          add_row(res, ode, 0, t, y0.data(), choose_start_mode(ode, t, y0, 1.0).mode);
+          initial_row = false;
+        } catch (const std::exception&) {
+          // The next moving stage writes it (or the failure is reported there).
+        }
+      }
       res.warnings.push_back("stage " + std::to_string(k + 1) + " skipped: " + key +
                              " is already at its end value " + format_double(st.end));
       res.stages.push_back(rep);

@@ -38,14 +38,10 @@ const char* kUsage =
 
 /// Reads the case, runs it and writes its outputs (exit codes of docs/interface.md).
 int run(const geo::CommandLine& cl) {
-  geo::elementtest::Case c;
-  try {
-    c = geo::elementtest::read_case(cl.input);
-  } catch (const geo::IoError& e) {
-    // An unreadable case file is invalid input (exit 1), not an output I/O error (exit 3).
-    throw geo::InputError("", "", e.what());
-  }
-  geo::prepare_output_dir(cl.output_dir, cl.overwrite);
+  // A missing case file is invalid input (exit 1); one that exists but cannot be read is an
+  // I/O error (exit 3, docs/interface.md).
+  const geo::elementtest::Case c = geo::elementtest::read_case(cl.input);
+  geo::prepare_output_dir(cl.output_dir, cl.overwrite, geo::elementtest::output_files());
   for (const auto& w : c.material.warnings) std::cerr << "elementtest: warning: " << w << "\n";
   const geo::elementtest::RunResult r =
       geo::elementtest::run_case(c, cl.quiet ? nullptr : &std::cout);
@@ -71,6 +67,6 @@ int main(int argc, char** argv) {
   spec.help_extra = [] { return "\nModels:\n" + geo::models::models_help(); };
   spec.usage_separator = "\n\n";
   spec.input_error_names_input = false;  // the case reader names the file itself
-  spec.internal_error_exit = std::nullopt;
+  spec.internal_error_exit = geo::kExitBreakdown;
   return geo::run_main(argc, argv, spec, run);
 }

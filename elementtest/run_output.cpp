@@ -156,6 +156,8 @@ Json replay_json(const Case& c, const RunResult& r) {
           {"restart", state_json(*c.material.model, f.state, f.F)}};
 }
 
+std::vector<std::string> output_files() { return {"response.csv", "meta.json", "replay.json"}; }
+
 void write_outputs(const Case& c, const RunResult& r, const std::string& dir) {
   namespace fs = std::filesystem;
   const auto path = [&](const char* name) { return (fs::path(dir) / name).string(); };

@@ -3,6 +3,7 @@
 /// run failed, replay.json (a case that restarts from the last good state). Every file is
 /// written to a temporary name and renamed (geo::atomic_write).
 #include <string>
+#include <vector>
 
 #include "elementtest/driver.hpp"
 
@@ -17,6 +18,9 @@ Json meta_json(const Case& c, const RunResult& r);
 
 /// replay.json: the failed stage and the ones after it, starting from the last good state.
 Json replay_json(const Case& c, const RunResult& r);
+
+/// Names of the files write_outputs may write (cleared from the folder by --overwrite).
+std::vector<std::string> output_files();
 
 /// Writes the files into `dir` (which must exist). Throws IoError.
 void write_outputs(const Case& c, const RunResult& r, const std::string& dir);

@@ -53,7 +53,10 @@ std::vector<ParameterSpec> SysCamClay::parameter_specs() {
       num("lambda", "-", "compression index (NCL slope in v-ln p')", 0.0, true),
       num("kappa", "-", "swelling index (< lambda)", 0.0, true),
       num("M", "-", "critical-state constant (axis stress ratio of the MCC ellipse)", 0.0, true),
-      num("N", "-", "specific volume on the isotropic NCL at p' = p_ref", 1.0, true),
+      // Soils have 1 < v < about 10; 100 bounds the implausible (N = 1.2e29 ran 16 s before
+      // the integrator gave up).
+      num("N", "-", "specific volume on the isotropic NCL at p' = p_ref (at most 100)", 1.0, true,
+          100.0, false),
       with_default(num("p_ref", "stress", "pressure at which N is defined", 0.0, true), 98.1),
       num("nu", "-", "Poisson's ratio (constant)", -1.0, true, 0.5, true),
       num("m", "-", "degradation index of overconsolidation (rate of R -> 1)", 0.0, false),

@@ -1,5 +1,8 @@
 #include "particles/run_config.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,6 +14,37 @@ namespace geo::particles {
 std::string to_string(Method m) { return m == Method::sph ? "sph" : "ssph"; }
 
 namespace {
+
+/// Input limits (docs/interface.md, "Input limits").
+constexpr double kMaxHistoryRows = 1e6;  ///< rows of history.csv (|gamma| / every_gamma)
+constexpr std::size_t kMaxSnapshots = 1000;  ///< output.snapshots entries (one .vtp file each)
+
+/// The lattice spacing must keep dx^2 (masses), 1/dx^3 (kernel gradients) and their products
+/// with the stresses finite.
+void check_length(ObjectReader& s, const std::string& key, double dx) {
+  if (!(dx >= 1e-30 && dx <= 1e30))
+    s.fail(key, "gives a particle spacing of " + format_double(dx) +
+                    ", outside the admissible [1e-30, 1e30]");
+}
+
+/// Refuses a specimen whose particle arrays cannot fit in memory, before anything is allocated.
+/// Estimate: 1 kB a particle plus 60 B a neighbour (pi (support/dx)^2 of them), above the
+/// 1.4-2.7 kB a particle bench measured (docs/performance.md), against 80 % of the RAM or of
+/// the address-space limit (RLIMIT_AS), whichever is smaller.
+void check_memory(ObjectReader& s, const RunConfig& c, double support_dx) {
+  const double n = (c.nx + 2.0 * c.boundary_layers) * (c.ny + 2.0 * c.boundary_layers);
+  const double neighbours = 3.14159265358979 * support_dx * support_dx;
+  const double need = n * (1000.0 + 60.0 * neighbours);
+  double avail = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
+  rlimit lim{};
+  if (::getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
+    avail = std::min(avail, static_cast<double>(lim.rlim_cur));
+  if (need > 0.8 * avail)
+    s.fail("nx", std::to_string(static_cast<long>(n)) + " particles need about " +
+                     format_double(std::round(need / 1e6)) + " MB of memory, more than the " +
+                     format_double(std::round(0.8 * avail / 1e6)) +
+                     " MB available (80% of the RAM or of the address-space limit)");
+}
 
 template <class E>
 E pick(ObjectReader& r, const std::string& key, const std::vector<std::string>& names,
@@ -69,8 +103,7 @@ void read_options(ObjectReader& o, RunConfig& c, Json& out) {
   op.ke_limit = positive(o, "ke_limit", op.ke_limit);
   op.ke_floor = o.number("ke_floor", op.ke_floor);
   if (op.ke_floor < 0.0) o.fail("ke_floor", "must be >= 0");
-  op.threads = o.integer("threads", 0);
-  if (op.threads < 0) o.fail("threads", "must be >= 0");
+  op.threads = static_cast<int>(o.integer_in("threads", 0, 1024, 0));
   o.finish();
   static const char* div[] = {"sum", "difference"};
   static const char* cfg[] = {"current", "reference"};
@@ -137,18 +170,17 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
     ObjectReader s = r.object("specimen");
     c.width = positive(s, "width", 1.0);
     c.height = positive(s, "height", c.width);
-    c.nx = s.integer("nx");
-    c.ny = s.integer("ny", c.nx);
-    if (c.nx < 3) s.fail("nx", "must be at least 3");
-    if (c.ny < 3) s.fail("ny", "must be at least 3");
+    c.nx = static_cast<int>(s.integer_in("nx", 3, 1000000));
+    c.ny = static_cast<int>(s.integer_in("ny", 3, 1000000, c.nx));
+    check_length(s, "width", c.width / c.nx);
+    check_length(s, "height", c.height / c.ny);
     if (std::abs(c.width / c.nx - c.height / c.ny) > 1e-9 * c.width / c.nx)
       s.fail("height", "the lattice must be square: width/nx = " + std::to_string(c.width / c.nx) +
                            " but height/ny = " + std::to_string(c.height / c.ny));
     if (static_cast<long>(c.nx) * c.ny > 50000000L) s.fail("nx", "too many particles");
-    c.boundary_layers = s.integer("boundary_layers", 1);
-    if (c.boundary_layers < 0 || c.boundary_layers > 20)
-      s.fail("boundary_layers", "must be between 0 and 20");
+    c.boundary_layers = static_cast<int>(s.integer_in("boundary_layers", 0, 20, 1));
     s.finish();
+    check_memory(s, c, kern.support());
   }
   {
     const Json& d = r.value("density");
@@ -156,6 +188,8 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
     c.density = d.get<double>();
     if (!(c.density > 0.0) || !std::isfinite(c.density))
       r.fail("density", "must be positive (got " + std::to_string(c.density) + ")");
+    if (!(c.density >= 1e-30 && c.density <= 1e30))
+      r.fail("density", "must lie in [1e-30, 1e30], got " + format_double(c.density));
   }
   c.material = models::load_material(r, "material");
   try {
@@ -185,9 +219,7 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
     if (c.cfl > 1.0) t.fail("cfl", "must not exceed 1");
     c.max_dt = t.number("max_dt", 0.0);
     if (c.max_dt < 0.0) t.fail("max_dt", "must be >= 0 (0: no cap)");
-    const double ms = t.number("max_steps", 1e8);
-    if (!(ms >= 1.0)) t.fail("max_steps", "must be >= 1");
-    c.max_steps = static_cast<long>(ms);
+    c.max_steps = t.integer_in("max_steps", 1, 1000000000000L, 100000000L);
     t.finish();
   }
   {
@@ -195,10 +227,17 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
     ObjectReader o = r.has("output") ? r.object("output") : ObjectReader(kEmpty, "/output", file);
     r.ignore("output");
     c.every_gamma = positive(o, "every_gamma", std::abs(c.gamma_end) / 100.0);
+    if (std::abs(c.gamma_end) / c.every_gamma > kMaxHistoryRows)
+      o.fail("every_gamma", "asks for " + format_double(std::abs(c.gamma_end) / c.every_gamma) +
+                                " history rows, more than the limit of " +
+                                std::to_string(kMaxHistoryRows));
     if (o.has("snapshots"))
       c.snapshots = o.number_array("snapshots");
     else
       o.ignore("snapshots");
+    if (c.snapshots.size() > kMaxSnapshots)
+      o.fail("snapshots", "lists " + std::to_string(c.snapshots.size()) +
+                              " snapshots, more than the limit of " + std::to_string(kMaxSnapshots));
     for (std::size_t i = 0; i < c.snapshots.size(); ++i) {
       const double g = c.snapshots[i];
       if (!(g / c.gamma_end >= 0.0) || std::abs(g) > std::abs(c.gamma_end) * (1 + 1e-12))

@@ -35,10 +35,20 @@ std::string material_model(const RunSpec& run) {
   }
 }
 
+/// Time limit of the plotting interpreter [s]: $GEO_PLOT_TIMEOUT_S when set (> 0), else 300.
+double plot_timeout_s() {
+  if (const char* e = std::getenv("GEO_PLOT_TIMEOUT_S"); e && *e) {
+    char* end = nullptr;
+    const double v = std::strtod(e, &end);
+    if (end != e && v > 0.0 && v <= 86400.0) return v;
+  }
+  return 300.0;
+}
+
 bool python_can_plot(const std::string& python) {
   try {
     Subprocess p({python, "-c", "import matplotlib, numpy"}, {}, "/dev/null");
-    return p.wait() == 0;
+    return p.wait_for(plot_timeout_s()) && p.exit_code() == 0;
   } catch (const std::exception&) {
     return false;
   }
@@ -355,8 +365,14 @@ std::vector<FigureOutcome> make_figures(const FigureInputs& in, const Log& log) 
     const std::string log_file = (fs::path(in.out_dir) / "logs" / "plot_report.log").string();
     fs::create_directories(fs::path(in.out_dir) / "logs");
     Subprocess p({python, script, plan_path}, {"MPLBACKEND=Agg"}, log_file);
-    const int code = p.wait();
-    if (code != 0)
+    const double limit = plot_timeout_s();
+    const bool exited = p.wait_for(limit);
+    const int code = p.exit_code();
+    if (!exited)
+      log.line("plot_report.py stopped after " + fixed(limit, 0) +
+               " s (the plotting time limit, $GEO_PLOT_TIMEOUT_S); figures it did not write are "
+               "listed as missing");
+    else if (code != 0)
       log.line("plot_report.py exited with code " + std::to_string(code) +
                " (see logs/plot_report.log)");
     for (auto& fo : outs) {

@@ -1,10 +1,12 @@
 #include "report/report_spec.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "models/registry.hpp"
 
 namespace fs = std::filesystem;
 
@@ -31,6 +33,35 @@ std::vector<std::string> string_array(ObjectReader& r, const std::string& key) {
       throw InputError(r.file(), r.child_path(key) + "/" + std::to_string(i),
                        "expected a string, got " + json_type_name(j[i]));
     out.push_back(j[i].get<std::string>());
+  }
+  return out;
+}
+
+/// Quantities a comparison can take from the runs' tables: the stress columns every run has, the
+/// aliases of canonical_quantity() and every model's output variables.
+std::vector<std::string> known_quantities() {
+  std::vector<std::string> q = {"sig_xx", "sig_yy", "sig_zz", "sig_xy", "p",
+                                "q",      "tau",    "tau_xy", "p'",     "p_eff"};
+  for (const auto& m : models::model_registry())
+    for (const auto& v : m.output_variables)
+      if (std::find(q.begin(), q.end(), v.name) == q.end()) q.push_back(v.name);
+  return q;
+}
+
+/// A "quantities" array: names known_quantities() lists (an unknown one would give all-NaN
+/// metrics).
+std::vector<std::string> quantity_array(ObjectReader& r, const std::string& key) {
+  std::vector<std::string> out = string_array(r, key);
+  if (out.empty()) r.fail(key, "needs at least one quantity");
+  const std::vector<std::string> known = known_quantities();
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (std::find(known.begin(), known.end(), out[i]) != known.end()) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    std::string msg = "unknown quantity " + brief(Json(out[i])) + " (known: " + list + ")";
+    const std::string hint = closest_match(out[i], known);
+    if (!hint.empty()) msg += "; did you mean \"" + hint + "\"?";
+    throw InputError(r.file(), r.child_path(key) + "/" + std::to_string(i), msg);
   }
   return out;
 }
@@ -227,7 +258,7 @@ class SpecReader {
       for (std::size_t k = 0; k < c.runs.size(); ++k)
         need_run(cr, "runs", c.runs[k], "/" + std::to_string(k));
       if (cr.has("quantities")) {
-        c.quantities = string_array(cr, "quantities");
+        c.quantities = quantity_array(cr, "quantities");
       } else {
         c.quantities =
             c.reference.kind == ReferenceSpec::Kind::analytic
@@ -267,7 +298,7 @@ class SpecReader {
         }
         f.params["runs"] = runs;
         f.params["quantities"] = fr.has("quantities")
-                                     ? string_array(fr, "quantities")
+                                     ? quantity_array(fr, "quantities")
                                      : std::vector<std::string>{"sig_xy", "sig_xx"};
         f.params["gamma_max"] = fr.number("gamma_max", 2.5);
         f.params["zoom_gamma"] = fr.number("zoom_gamma", 0.0);  // extra panel: gamma <= this
@@ -332,7 +363,7 @@ class SpecReader {
       s.description = sr.string("description", "");
       s.comparison = sr.string("comparison");
       need_comparison(sr, "comparison", s.comparison);
-      s.quantities = sr.has("quantities") ? string_array(sr, "quantities")
+      s.quantities = sr.has("quantities") ? quantity_array(sr, "quantities")
                                           : std::vector<std::string>{"sig_xy"};
       s.gamma = sr.number("gamma", 1.0);
       if (!(s.gamma > 0.0)) sr.fail("gamma", "must be positive");

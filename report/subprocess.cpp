@@ -83,6 +83,18 @@ int Subprocess::wait() {
   return exit_code_;
 }
 
+bool Subprocess::wait_for(double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!poll()) {
+    if (std::chrono::steady_clock::now() >= until) {
+      terminate();
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
 void Subprocess::terminate(double grace_s) {
   if (done_) return;
   ::kill(pid_, SIGTERM);

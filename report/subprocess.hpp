@@ -22,6 +22,9 @@ class Subprocess {
   bool poll();
   /// Blocks until the child exits.
   int wait();
+  /// Waits at most `seconds`; a child still running then is terminated. True when it exited
+  /// by itself (exit_code() is its status).
+  bool wait_for(double seconds);
   /// Sends SIGTERM, then SIGKILL after `grace_s` seconds, and reaps the child.
   void terminate(double grace_s = 3.0);
   int exit_code() const { return exit_code_; }
