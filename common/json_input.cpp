@@ -363,8 +363,10 @@ ObjectReader ObjectReader::object(const std::string& key) {
 void ObjectReader::fail_missing(const std::string& key) const {
   // A misspelled key displaces the key it was meant to be: name the unknown key first, with its
   // hint, rather than the missing one (both are in the message).
-  for (auto it = obj_.begin(); it != obj_.end(); ++it) {
-    if (used_.count(it.key()) || it.key() == "comment") continue;
+  // Keys of 1-3 characters ("M", "N", "nx", "ny") are too close to one another to call one a
+  // misspelling of the other: only longer ones are matched.
+  for (auto it = obj_.begin(); key.size() >= 4 && it != obj_.end(); ++it) {
+    if (used_.count(it.key()) || it.key() == "comment" || it.key().size() < 4) continue;
     if (closest_match(it.key(), {key}) == key)
       fail(it.key(), "unknown key; did you mean \"" + key + "\"? (\"" + key +
                          "\" is required and missing)");

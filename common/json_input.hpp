@@ -72,7 +72,8 @@ class ObjectReader {
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   /// A required key is missing: names an unread key that looks like a misspelling of it (at its
-  /// own path, with the hint) when there is one, else the missing key.
+  /// own path, with the hint; both keys of 4 characters or more) when there is one, else the
+  /// missing key.
   [[noreturn]] void fail_missing(const std::string& key) const;
 
  private:

@@ -46,6 +46,33 @@ void check_memory(ObjectReader& s, const RunConfig& c, double support_dx) {
                      " MB available (80% of the RAM or of the address-space limit)");
 }
 
+/// Progress guard: the steps a run needs, (|gamma| / |shear_rate|) / dt0, with dt0 the rule of
+/// Simulation::stable_dt at the start (dt = cfl h / max(c_p + |v|), the viscous limit, max_dt;
+/// |v| <= |shear_rate| (height/2 + layers dx)), must not exceed max_steps: such a run would
+/// end in a max_steps breakdown hours later (cfl = 1e-9, shear_rate = 1e-12).
+void check_work(const RunConfig& c) {
+  const double dx = c.width / c.nx, h = c.h_over_dx * dx;
+  const double c_p = c.material.model->wave_speed(c.material.initial, c.density);
+  const double v_max = std::abs(c.shear_rate) * (0.5 * c.height + c.boundary_layers * dx);
+  double dt = c.cfl * h / (std::isfinite(c_p) ? c_p + v_max : v_max);
+  if (c.options.viscosity > 0.0)
+    dt = std::min(dt, c.cfl * c.density * h * h / (2.0 * c.options.viscosity));
+  if (c.max_dt > 0.0) dt = std::min(dt, c.max_dt);
+  const double t_end = std::abs(c.gamma_end / c.shear_rate);
+  const double steps = t_end / dt;
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw InputError(c.file, "/time_step/cfl",
+                     "gives an initial time step of " + format_double(dt) +
+                         " (check the material's stiffness, the density and the specimen)");
+  if (!(steps <= static_cast<double>(c.max_steps)))
+    throw InputError(c.file, "/time_step/max_steps",
+                     "the run needs about " + format_double(std::ceil(steps)) +
+                         " steps (duration gamma/shear_rate = " + format_double(t_end) +
+                         ", initial dt = " + format_double(dt) + " from cfl = " +
+                         format_double(c.cfl) + "), more than max_steps = " +
+                         std::to_string(c.max_steps) + "; check cfl and shear_rate");
+}
+
 template <class E>
 E pick(ObjectReader& r, const std::string& key, const std::vector<std::string>& names,
        const std::string& fallback) {
@@ -230,7 +257,7 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
     if (std::abs(c.gamma_end) / c.every_gamma > kMaxHistoryRows)
       o.fail("every_gamma", "asks for " + format_double(std::abs(c.gamma_end) / c.every_gamma) +
                                 " history rows, more than the limit of " +
-                                std::to_string(kMaxHistoryRows));
+                                format_double(kMaxHistoryRows));
     if (o.has("snapshots"))
       c.snapshots = o.number_array("snapshots");
     else
@@ -257,6 +284,7 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
     read_options(o, c, options_out);
   }
   r.finish();
+  check_work(c);
 
   c.resolved = {
       {"schema_version", 1},

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <limits>
 
-#include "common/error.hpp"
 #include "common/output.hpp"
 #include "common/vtp.hpp"
 #include "particles/simulation.hpp"
@@ -46,24 +45,6 @@ std::vector<double> history_row(const Simulation& sim) {
               static_cast<double>(d.n_fallback), d.ke_fluctuation, pr.density,
               static_cast<double>(d.neighbors_min), static_cast<double>(d.neighbors_max)});
   return row;
-}
-
-/// Progress guard: a run whose initial time step needs more than max_steps steps to reach the
-/// final gamma is refused before any output (it would end in a max_steps breakdown hours later).
-void check_work(const RunConfig& cfg, double dt0) {
-  const double t_end = std::abs(cfg.gamma_end / cfg.shear_rate);
-  const double steps = t_end / dt0;
-  if (!(dt0 > 0.0) || !std::isfinite(dt0))
-    throw InputError(cfg.file, "/time_step/cfl",
-                     "the initial stable time step is " + format_double(dt0) +
-                         " (check the material's stiffness, density and the specimen size)");
-  if (!(steps <= static_cast<double>(cfg.max_steps)))
-    throw InputError(cfg.file, "/time_step/max_steps",
-                     "the run needs about " + format_double(std::ceil(steps)) +
-                         " steps (duration gamma/shear_rate = " + format_double(t_end) +
-                         ", initial dt = " + format_double(dt0) + " from cfl = " +
-                         format_double(cfg.cfl) + "), more than max_steps = " +
-                         std::to_string(cfg.max_steps) + "; check cfl and shear_rate");
 }
 
 bool finite_row(const std::vector<double>& row) {
@@ -181,7 +162,6 @@ RunSummary run_particles(const RunConfig& cfg, const std::string& out_dir, bool 
   const Diagnostics d0 = sim.diagnostics();
   double dt_min = std::numeric_limits<double>::infinity(), dt_max = 0.0;
   const double dt0 = sim.stable_dt();
-  check_work(cfg, dt0);
   double cond_run_max = d0.cond_max;
   long fallback_steps = 0;
 

@@ -42,7 +42,8 @@ ProcessResult run_text(const std::string& name, const std::string& text, int exi
 
 /// A case with the mcc_check material inlined and N = `n`.
 std::string mcc_case(const std::string& n) {
-  std::string m = R"({"model": "sys_cam_clay", "parameters": { "lambda": 0.25, "kappa": 0.05, "M": 1.2, "N": NVAL,
+  std::string m =
+      R"({"model": "sys_cam_clay", "parameters": { "lambda": 0.25, "kappa": 0.05, "M": 1.2, "N": NVAL,
                "p_ref": 100.0, "nu": 0.3, "m": 0.06, "a": 2.2, "b": 1.0, "c": 1.0, "c_s": 1.0,
                "b_r": 0.0, "m_b": 0.7 },
                "initial_state": { "p": 100.0, "ocr": 1.0, "structure": 1.0, "zeta": 0.0 }})";
@@ -64,8 +65,9 @@ TEST_CASE("class 1: 1e999 is exit 1 with the JSON path (was an abort)") {
 }
 
 TEST_CASE("class 2: 100,000 nesting levels are exit 1 (was a stack overflow)") {
-  run_text("deep", with("\"material\"", "\"title\": " + std::string(100000, '[') +
-                                            std::string(100000, ']') + ", \"material\""),
+  run_text("deep",
+           with("\"material\"", "\"title\": " + std::string(100000, '[') +
+                                    std::string(100000, ']') + ", \"material\""),
            1, {"/title/0/0", "nested deeper than 64"});
 }
 
@@ -82,8 +84,7 @@ TEST_CASE("class 3: devices and folders are refused as input and material files"
 }
 
 TEST_CASE("class 4: the stages' rows are bounded before the run (memory)") {
-  run_text("rows",
-           case_text(R"({"material": "MATERIAL", "loading": [
+  run_text("rows", case_text(R"({"material": "MATERIAL", "loading": [
              {"path": "simple_shear", "gamma": 0.01, "outputs": 600000},
              {"path": "simple_shear", "gamma": 0.02, "outputs": 600000}]})"),
            1, {"/loading/1/outputs", "more than the limit of 1000000 rows", "MB in memory"});
@@ -105,8 +106,7 @@ TEST_CASE("class 6: an implausible specific volume N is refused with its reason"
 
 TEST_CASE("class 7: a stage already at its end value still gives the initial-state row") {
   const std::string dir = temp_dir("limits_noop");
-  write_text(dir + "/case.json",
-             case_text(R"({"material": "MATERIAL",
+  write_text(dir + "/case.json", case_text(R"({"material": "MATERIAL",
                "loading": [ { "path": "simple_shear", "gamma": 0.0, "outputs": 5 } ]})"));
   const ProcessResult r = run_elementtest("'" + dir + "/case.json' -o '" + dir + "/out' -q");
   INFO(r.err);
@@ -116,7 +116,9 @@ TEST_CASE("class 7: a stage already at its end value still gives the initial-sta
   CHECK(csv["stage"][0] == 0.0);
   CHECK(csv["gamma"][0] == 0.0);
   CHECK(csv["p"][0] > 0.0);  // the material's initial pressure
-  CHECK(r.err.find("skipped") != std::string::npos);
+  const Json meta = read_json(dir + "/out/meta.json");
+  CHECK(meta.at("status") == "completed");
+  CHECK(meta.at("warnings").dump().find("skipped") != std::string::npos);
 }
 
 TEST_CASE("class 8: duplicate keys, NUL in a path, -o '', restart F_zz 1e308 are exit 1") {
@@ -157,8 +159,8 @@ TEST_CASE("class 10: --overwrite clears the replay.json of an earlier failed run
 TEST_CASE("class 11: a misspelled parameter is named with its hint, not the missing one") {
   std::string text = mcc_case("2.0");
   text.replace(text.find("\"kappa\""), 7, "\"kapa\"");
-  const ProcessResult r = run_text("kapa", text, 1,
-                                   {"/material/parameters/kapa: unknown key; did you mean \"kappa\"?"});
+  const ProcessResult r = run_text(
+      "kapa", text, 1, {"/material/parameters/kapa: unknown key; did you mean \"kappa\"?"});
   CHECK(r.err.find("/material/parameters/kappa:") == std::string::npos);
 }
 

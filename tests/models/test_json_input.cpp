@@ -33,7 +33,8 @@ InputError input_error(F&& f) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("geo_json_input_" + std::to_string(::getpid())) / name;
+  const fs::path p =
+      fs::temp_directory_path() / ("geo_json_input_" + std::to_string(::getpid())) / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -49,7 +50,8 @@ TEST_CASE("class 1: a number that overflows a double names the file and the JSON
   CHECK(e.file() == "x.json");
   CHECK(e.path() == "/a/b/1");
   CHECK_THAT(e.message(), Contains("overflow"));
-  const InputError k = input_error([] { parse_json_text(R"({"loading": {"gamma": -1e400}})", "y"); });
+  const InputError k =
+      input_error([] { parse_json_text(R"({"loading": {"gamma": -1e400}})", "y"); });
   CHECK(k.path() == "/loading/gamma");
   // Large but finite, and integers beyond 64 bits (read as doubles), are numbers.
   CHECK(parse_json_text(R"({"a": 1e308, "b": 123456789012345678901234567890})", "z")["a"] == 1e308);
@@ -137,11 +139,13 @@ TEST_CASE("class 12: a long bad value is cut in the message, control bytes escap
   const std::string big(400000, 'x');
   const Json j = {{"rate", big}, {"title", std::string("a\nb\0c", 5)}};
   ObjectReader r(j, "", "f.json");
-  const InputError e =
-      input_error([&] { r.choice("rate", {"green_naghdi", "jaumann"}, "green_naghdi"); });
+  const InputError e = input_error([&] {
+    r.choice("rate", {"green_naghdi", "jaumann"}, "green_naghdi");
+  });
   CHECK(std::string(e.what()).size() < 2000);
   CHECK_THAT(e.what(), Contains("(400002 characters)"));
-  const InputError k = input_error([] { throw InputError("f.json", std::string("/a\0b", 4), "m"); });
+  const InputError k =
+      input_error([] { throw InputError("f.json", std::string("/a\0b", 4), "m"); });
   CHECK_THAT(k.what(), Contains("/a\\x00b"));
   CHECK(brief(Json(std::string(100, 'y'))).size() < 120);
 }
@@ -179,8 +183,8 @@ TEST_CASE("class 10: a failed write leaves no temporary file; --overwrite clears
   CHECK(fs::is_empty(dir));  // neither history.csv nor history.csv.tmp.<pid>
 
   // --overwrite: the program's known files and left-over temporaries go, other files stay.
-  for (const char* f : {"meta.json", "replay.json", "particles_000010.vtp", "x.csv.tmp.123",
-                        "notes.txt"})
+  for (const char* f :
+       {"meta.json", "replay.json", "particles_000010.vtp", "x.csv.tmp.123", "notes.txt"})
     std::ofstream(dir / f) << "old";
   fs::create_directories(dir / "runs");
   CHECK_THROWS_AS(prepare_output_dir(dir.string(), false, {"meta.json"}), IoError);

@@ -75,9 +75,10 @@ TEST_CASE("class 6: runs that cannot progress are refused with the estimate", "[
   const std::string dir = temp_dir("lim_progress");
   check_run(dir, run_file(dir, "cfl", R"({"time_step": {"cfl": 1e-9}})"), 1,
             {"/time_step/max_steps:", "steps (duration gamma/shear_rate = 0.5", "cfl = 1e-09"});
-  check_run(dir,
-            run_file(dir, "rate", R"({"loading": {"shear_rate": 1e-12}, "output": {"snapshots": []}})"),
-            1, {"/time_step/max_steps:", "more than max_steps = 100000000"});
+  check_run(
+      dir,
+      run_file(dir, "rate", R"({"loading": {"shear_rate": 1e-12}, "output": {"snapshots": []}})"),
+      1, {"/time_step/max_steps:", "more than max_steps = 100000000"});
   std::string many = "[";
   for (int i = 0; i < 100000; ++i) many += (i ? "," : "") + std::string("0.01");
   check_run(dir, run_file(dir, "snaps", R"({"output": {"snapshots": "RAW"}})", many + "]"), 1,
@@ -86,8 +87,7 @@ TEST_CASE("class 6: runs that cannot progress are refused with the estimate", "[
             {"/output/every_gamma:", "history rows"});
 }
 
-TEST_CASE("class 10: --overwrite removes an earlier run's snapshots, keeps other files",
-          "[exe]") {
+TEST_CASE("class 10: --overwrite removes an earlier run's snapshots, keeps other files", "[exe]") {
   const std::string dir = temp_dir("lim_overwrite");
   fs::create_directories(dir + "/out");
   std::ofstream(dir + "/out/particles_999999.vtp") << "stale";

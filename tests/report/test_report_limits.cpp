@@ -19,7 +19,8 @@ std::string report_text(const std::string& quantities, const std::string& limit 
   return R"({"title": "limits", "gamma_limits": [)" + limit + R"(],
     "runs": [{"name": "a", "program": "particles", "file": "runs/a.json"}],
     "comparisons": [{"name": "c", "reference": {"analytic": "green_naghdi"}, "runs": ["a"],
-                     "quantities": )" + quantities + R"(}],
+                     "quantities": )" +
+         quantities + R"(}],
     "figures": [{"kind": "shear_curves", "name": "tau", "comparison": "c", "gamma_max": 1.0}]})";
 }
 
@@ -63,11 +64,11 @@ TEST_CASE("report class 1 and 2: 1e999 and deep nesting are exit 1 with the path
 TEST_CASE("report class 8: an unknown quantity is exit 1 with a hint (was all-NaN metrics)",
           "[report][exe]") {
   TempDir t("lim_quantity");
-  setup(t, report_text(R"(["sig_xy", "sig_xyy"])"));
+  setup(t, report_text(R"(["sig_xy", "sig_xyz"])"));
   const CommandResult r = run(t);
   INFO(r.err);
   CHECK(r.code == 1);
-  CHECK_THAT(r.err, Catch::Contains("/comparisons/0/quantities/1: unknown quantity \"sig_xyy\""));
+  CHECK_THAT(r.err, Catch::Contains("/comparisons/0/quantities/1: unknown quantity \"sig_xyz\""));
   CHECK_THAT(r.err, Catch::Contains("did you mean \"sig_xy\"?"));
   CHECK_FALSE(fs::exists(t / "out"));
 }
@@ -89,5 +90,6 @@ TEST_CASE("report class 9: a plotting interpreter that never returns is timed ou
   CHECK(fs::is_regular_file(t / "out/report.md"));
   CHECK(fs::is_regular_file(t / "out/metrics.csv"));
   CHECK_THAT(r.out, Catch::Contains("plot_report.py stopped after 1 s"));
-  CHECK_THAT(read_file(t / "out/report.md"), Catch::Contains("tau skipped:* plot_report.py did not"));
+  CHECK_THAT(read_file(t / "out/report.md"),
+             Catch::Contains("tau skipped:* plot_report.py did not"));
 }
