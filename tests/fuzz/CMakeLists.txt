@@ -4,9 +4,9 @@
 find_program(GEO_FUZZ_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(GEO_FUZZ_PYTHON NAMES python3)
 if(GEO_FUZZ_PYTHON AND TARGET elementtest AND TARGET particles AND TARGET report)
-  add_test(NAME "fuzz: short run (fixed seed, 45 s budget)"
+  add_test(NAME fuzz_short_run
            COMMAND ${GEO_FUZZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_inputs.py
                    --bin $<TARGET_FILE_DIR:elementtest> --count 400 --budget 45 --seed 2024
                    --timeout 20 --fail-on-violation)
-  set_tests_properties("fuzz: short run (fixed seed, 45 s budget)" PROPERTIES TIMEOUT 300)
+  set_tests_properties(fuzz_short_run PROPERTIES TIMEOUT 300)
 endif()
