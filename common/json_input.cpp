@@ -79,8 +79,8 @@ class BoundedSax {
     const std::string what = e.what();
     if (e.id == 406) {  // out_of_range: number overflow parsing '1e999'
       const auto p = what.find("number overflow");
-      message_ = (p == std::string::npos ? what : what.substr(p)) +
-                 ": the number does not fit a double";
+      message_ =
+          (p == std::string::npos ? what : what.substr(p)) + ": the number does not fit a double";
       path_ = path() + (stack_.empty() ? "" : "/" + pending_segment());
     } else {
       syntax_byte_ = byte;
@@ -100,8 +100,8 @@ class BoundedSax {
  private:
   struct Frame {
     Json* value;
-    std::string key;     ///< current key (objects)
-    std::size_t n = 0;   ///< elements so far (arrays)
+    std::string key;    ///< current key (objects)
+    std::size_t n = 0;  ///< elements so far (arrays)
   };
 
   std::string pending_segment() const {
@@ -200,14 +200,22 @@ Json load_json_file(const std::string& filename) {
                          std::to_string(kMaxInputFileBytes) + " bytes (16 MiB)");
   std::ifstream in(filename, std::ios::binary);
   if (!in) throw IoError(filename + ": cannot read file: " + std::strerror(errno));
-  // Read at most one byte beyond the limit (the file may grow after stat).
-  std::string text(kMaxInputFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  // Read in chunks, at most one byte beyond the limit (the file may grow after stat, and files
+  // of /proc report size 0).
+  std::string text;
+  text.reserve(static_cast<std::size_t>(st.st_size) + 1);
+  char chunk[65536];
+  while (text.size() <= kMaxInputFileBytes) {
+    in.read(chunk, sizeof(chunk));
+    const std::streamsize n = in.gcount();
+    if (n <= 0) break;
+    text.append(chunk, static_cast<std::size_t>(n));
+  }
   if (in.bad()) throw IoError(filename + ": read failed");
-  text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxInputFileBytes)
-    throw InputError(filename, "", "file is larger than the limit of " +
-                                       std::to_string(kMaxInputFileBytes) + " bytes (16 MiB)");
+    throw InputError(filename, "",
+                     "file is larger than the limit of " + std::to_string(kMaxInputFileBytes) +
+                         " bytes (16 MiB)");
   return parse_json_text(text, filename);
 }
 
@@ -368,8 +376,8 @@ void ObjectReader::fail_missing(const std::string& key) const {
   for (auto it = obj_.begin(); key.size() >= 4 && it != obj_.end(); ++it) {
     if (used_.count(it.key()) || it.key() == "comment" || it.key().size() < 4) continue;
     if (closest_match(it.key(), {key}) == key)
-      fail(it.key(), "unknown key; did you mean \"" + key + "\"? (\"" + key +
-                         "\" is required and missing)");
+      fail(it.key(),
+           "unknown key; did you mean \"" + key + "\"? (\"" + key + "\" is required and missing)");
   }
   fail(key, "missing required key");
 }
