@@ -135,6 +135,12 @@ SysCamClay::SysCamClay(const ParameterValues& values, const ObjectReader& params
                                      : StructureNorm::asaoka2002;
   c1_ = values.sw("beta_rate_factor") == "sqrt2_3" ? kSqrt23 : 1.0;
   beta_lim_ = values.sw("beta_limit") == "m_b" ? mb_ : kSqrt23 * mb_;
+  // zeta = sqrt(3/2)|beta| tends to sqrt(3/2) * the beta limit; like the initial zeta it must
+  // stay below M (docs/sys_camclay.md: "the condition sqrt(3/2) m_b < M keeps zeta < M").
+  // m_b = 1e308 ran 35 s before CVODE gave up.
+  if (!(kSqrt32 * beta_lim_ < M_))
+    params.fail("m_b", "sets the limit of zeta to " + format_double(kSqrt32 * beta_lim_) +
+                           ", which must be smaller than M (" + format_double(M_) + ")");
   bulk_current_v_ = values.sw("bulk_volume") == "current";
 }
 

@@ -100,8 +100,13 @@ TEST_CASE("class 5: integer keys given as huge doubles are range errors (were wr
            {"/integrator/max_switches", "must be an integer in"});
 }
 
-TEST_CASE("class 6: an implausible specific volume N is refused with its reason") {
+TEST_CASE("class 6: an implausible N or m_b is refused with its reason") {
   run_text("N", mcc_case("1.2e29"), 1, {"/material/parameters/N", "must be in (1, 100]"});
+  // m_b = 1e308 (found by the long fuzz run: 35 s until CVODE gave up): the limit of zeta it
+  // sets must stay below M.
+  std::string mb = mcc_case("2.0");
+  mb.replace(mb.find("\"m_b\": 0.7"), 10, "\"m_b\": 1e308");
+  run_text("m_b", mb, 1, {"/material/parameters/m_b", "must be smaller than M (1.2)"});
 }
 
 TEST_CASE("class 7: a stage already at its end value still gives the initial-state row") {
