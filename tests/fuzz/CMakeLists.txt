@@ -1,6 +1,7 @@
 # The short fuzz run of tests/fuzz/README.md: a fixed seed, at most 400 inputs and 45 s of wall
-# time (fewer inputs under the sanitizers, where the executables are slower), every outcome
-# classified against the contract of docs/interface.md; any violation fails the test.
+# time (fewer inputs under the sanitizers, where the executables are slower and the per-run
+# limit is 5 x 20 s), every outcome classified against the contract of docs/interface.md; any
+# violation fails the test.
 find_program(GEO_FUZZ_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(GEO_FUZZ_PYTHON NAMES python3)
 if(GEO_FUZZ_PYTHON AND TARGET elementtest AND TARGET particles AND TARGET report)

@@ -324,7 +324,10 @@ def main():
     ap.add_argument("--budget", type=float, default=0.0,
                     help="stop after this many seconds of wall time (0: no limit)")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--timeout", type=float, default=10.0, help="per-run limit [s]")
+    ap.add_argument("--timeout", type=float, default=10.0,
+                    help="per-run limit [s] (times --sanitizer-slowdown under ASan)")
+    ap.add_argument("--sanitizer-slowdown", type=float, default=5.0,
+                    help="factor on --timeout when the executables are built with ASan/UBSan")
     ap.add_argument("--memory-mb", type=int, default=2048,
                     help="RLIMIT_AS per run (skipped under ASan)")
     ap.add_argument("--programs", default="elementtest,particles,report")
@@ -341,6 +344,7 @@ def main():
             sys.exit("fuzz: %s not found in %s" % (p, args.bin))
     asan = any(is_sanitized(e) for e in exes.values())
     mem = 0 if asan else args.memory_mb * 1024 * 1024
+    timeout = args.timeout * (args.sanitizer_slowdown if asan else 1.0)
     rng = random.Random(args.seed)
     pool = [s for s in seeds(SOURCE) if s[0] in progs]
     work = tempfile.mkdtemp(prefix="geo_fuzz_")
@@ -375,7 +379,7 @@ def main():
             proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                                     env=env, cwd=work, preexec_fn=limits(mem))
             try:
-                _, e = proc.communicate(timeout=args.timeout)
+                _, e = proc.communicate(timeout=timeout)
                 rc, err = proc.returncode, e.decode("utf-8", "replace")
             except subprocess.TimeoutExpired:
                 timed_out = True
@@ -403,7 +407,7 @@ def main():
     viol = sum(v for k, v in counts.items() if k in VIOLATIONS)
     summary = {"inputs": done, "wall_s": round(wall, 1),
                "inputs_per_minute": round(60 * done / wall, 1) if wall > 0 else 0,
-               "sanitized": asan, "violations": viol,
+               "sanitized": asan, "timeout_s": timeout, "violations": viol,
                "signals": counts.get("signal", 0), "hangs": counts.get("hang", 0),
                "outcomes": dict(sorted(counts.items()))}
     print("fuzz: " + json.dumps(summary), flush=True)
