@@ -222,6 +222,20 @@ RunResult run_case(const Case& c, std::ostream* progress) {
       const double start = general ? 0.0 : control_value(key, state.stress, F);
       const double delta = general ? st.end : target - start;
       if (!(std::abs(delta) > 1e-12 * std::max(1.0, std::abs(target)))) {
+        if (initial_row) {  // the contract's initial-state row, even when no stage moves
+          try {
+            if (general)
+              ode.begin_general(general_rates(st, state.stress), t, F);
+            else
+              ode.begin_stage(st.path, key, 1.0, t, F);
+            std::vector<double> y0(ode.size());
+            ode.pack(state, F, y0.data());
+            add_row(res, ode, 0, t, y0.data(), choose_start_mode(ode, t, y0, 1.0).mode);
+            initial_row = false;
+          } catch (const std::exception&) {
+            // The next moving stage writes it (or the failure is reported there).
+          }
+        }
         if (!st.cyclic()) {
           rep.skipped = true;
           res.warnings.push_back("stage " + std::to_string(k + 1) + " skipped: " + key +

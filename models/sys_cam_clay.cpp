@@ -53,7 +53,10 @@ std::vector<ParameterSpec> SysCamClay::parameter_specs() {
       num("lambda", "-", "compression index (NCL slope in v-ln p')", 0.0, true),
       num("kappa", "-", "swelling index (< lambda)", 0.0, true),
       num("M", "-", "critical-state constant (axis stress ratio of the MCC ellipse)", 0.0, true),
-      num("N", "-", "specific volume on the isotropic NCL at p' = p_ref", 1.0, true),
+      // Soils have 1 < v < about 10; 100 bounds the implausible (N = 1.2e29 ran 16 s before
+      // the integrator gave up).
+      num("N", "-", "specific volume on the isotropic NCL at p' = p_ref (at most 100)", 1.0, true,
+          100.0, false),
       with_default(num("p_ref", "stress", "pressure at which N is defined", 0.0, true), 98.1),
       num("nu", "-", "Poisson's ratio (constant)", -1.0, true, 0.5, true),
       num("m", "-", "degradation index of overconsolidation (rate of R -> 1)", 0.0, false),
@@ -132,6 +135,12 @@ SysCamClay::SysCamClay(const ParameterValues& values, const ObjectReader& params
                                      : StructureNorm::asaoka2002;
   c1_ = values.sw("beta_rate_factor") == "sqrt2_3" ? kSqrt23 : 1.0;
   beta_lim_ = values.sw("beta_limit") == "m_b" ? mb_ : kSqrt23 * mb_;
+  // zeta = sqrt(3/2)|beta| tends to sqrt(3/2) * the beta limit; like the initial zeta it must
+  // stay below M (docs/sys_camclay.md: "the condition sqrt(3/2) m_b < M keeps zeta < M").
+  // m_b = 1e308 ran 35 s before CVODE gave up.
+  if (!(kSqrt32 * beta_lim_ < M_))
+    params.fail("m_b", "sets the limit of zeta to " + format_double(kSqrt32 * beta_lim_) +
+                           ", which must be smaller than M (" + format_double(M_) + ")");
   bulk_current_v_ = values.sw("bulk_volume") == "current";
 }
 

@@ -38,10 +38,10 @@ std::vector<double> history_row(const Simulation& sim) {
                              models::mean_pressure(s),
                              models::von_mises(s)};
   row.insert(row.end(), pr.outputs.begin(), pr.outputs.end());
-  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // dt: the last step's time step, 0 in row 0 (no step taken yet).
   row.insert(row.end(),
              {pr.F(0, 0), pr.F(0, 1), pr.F(1, 0), pr.F(1, 1), d.F11_min, d.F11_max,
-              d.kinetic_energy, static_cast<double>(sim.steps()), sim.steps() ? sim.last_dt() : nan,
+              d.kinetic_energy, static_cast<double>(sim.steps()), sim.steps() ? sim.last_dt() : 0.0,
               d.det_F_min, d.det_F_max, d.sig_xy_min, d.sig_xy_max, d.cond_max,
               static_cast<double>(d.n_fallback), d.ke_fluctuation, pr.density,
               static_cast<double>(d.neighbors_min), static_cast<double>(d.neighbors_max)});
