@@ -1,13 +1,14 @@
 #include "common/output.hpp"
 
+#include <sundials/sundials_config.h>
+#include <unistd.h>
+
 #include <Eigen/Core>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sundials/sundials_config.h>
-#include <unistd.h>
 
 #include "common/error.hpp"
 #include "common/version.hpp"
@@ -57,8 +58,8 @@ void prepare_output_dir(const std::string& dir, bool overwrite,
     bool known = name.find(".tmp.") != std::string::npos;
     for (const auto& pattern : known_files) known = known || matches(name, pattern);
     if (known && !fs::remove(entry.path(), ec))
-      throw IoError(entry.path().string() + ": cannot remove the earlier run's file: " +
-                    ec.message());
+      throw IoError(entry.path().string() +
+                    ": cannot remove the earlier run's file: " + ec.message());
   }
 }
 
@@ -105,10 +106,10 @@ std::string CsvTable::text_header() const {
   return s + "\n";
 }
 
-void CsvTable::add_row(const std::vector<double>& row) {
+void CsvTable::add_row(const std::vector<double>& row, bool blank_nan) {
   for (std::size_t i = 0; i < row.size(); ++i) {
     if (i) body_ += ',';
-    body_ += format_double(row[i]);
+    if (!(blank_nan && std::isnan(row[i]))) body_ += format_double(row[i]);
   }
   body_ += '\n';
   values_.insert(values_.end(), row.begin(), row.end());
@@ -116,26 +117,30 @@ void CsvTable::add_row(const std::vector<double>& row) {
 }
 
 nlohmann::json build_info() {
-  return {{"program_version", GEO_VERSION},
-          {"git_revision", GEO_GIT_REVISION},
-          {"compiler", std::string("g++ ") + __VERSION__},
-          {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
-                        "." + std::to_string(EIGEN_MINOR_VERSION)},
-          {"sundials", SUNDIALS_VERSION},
-          {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-                                std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
-                                std::to_string(NLOHMANN_JSON_VERSION_PATCH)}};
+  return {
+      {"program_version", GEO_VERSION},
+      {"git_revision", GEO_GIT_REVISION},
+      {"compiler", std::string("g++ ") + __VERSION__},
+      {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+                    "." + std::to_string(EIGEN_MINOR_VERSION)},
+      {"sundials", SUNDIALS_VERSION},
+      {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                            std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
+                            std::to_string(NLOHMANN_JSON_VERSION_PATCH)}};
 }
 
 nlohmann::json conventions() {
-  return {{"stress", "Cauchy stress, tension positive, full 3x3 (plane strain keeps sig_zz)"},
-          {"p", "p = -tr(sigma)/3 (compression positive)"},
-          {"q", "q = sqrt(3/2 s:s), s = sigma + p I"},
-          {"axes", "x shear direction, y vertical (deposition/anisotropy axis, triaxial axis), z out of plane"},
-          {"simple_shear", "x = X + gamma Y, F = I + gamma e_x (x) e_y; gamma is engineering shear"},
-          {"triaxial", "eps_a = -ln F_yy, eps_v = -ln det F (compression positive)"},
-          {"internal_variables", "ocr = 1/R, structure = 1/R*, zeta = sqrt(3/2)|beta|, v specific volume"},
-          {"units", "as in the input file (the SYS Cam-clay data use kPa, m, t/m^3, s)"}};
+  return {
+      {"stress", "Cauchy stress, tension positive, full 3x3 (plane strain keeps sig_zz)"},
+      {"p", "p = -tr(sigma)/3 (compression positive)"},
+      {"q", "q = sqrt(3/2 s:s), s = sigma + p I"},
+      {"axes",
+       "x shear direction, y vertical (deposition/anisotropy axis, triaxial axis), z out of plane"},
+      {"simple_shear", "x = X + gamma Y, F = I + gamma e_x (x) e_y; gamma is engineering shear"},
+      {"triaxial", "eps_a = -ln F_yy, eps_v = -ln det F (compression positive)"},
+      {"internal_variables",
+       "ocr = 1/R, structure = 1/R*, zeta = sqrt(3/2)|beta|, v specific volume"},
+      {"units", "as in the input file (the SYS Cam-clay data use kPa, m, t/m^3, s)"}};
 }
 
 std::string default_output_dir(const std::string& input_file) {

@@ -26,7 +26,9 @@ std::string format_double(double x);
 class CsvTable {
  public:
   explicit CsvTable(std::vector<std::string> header) : header_(std::move(header)) {}
-  void add_row(const std::vector<double>& row);
+  /// `blank_nan`: a NaN is written as an empty cell (a value that does not exist, e.g. the
+  /// second reversal of a cycle cut by a stop), otherwise as "nan".
+  void add_row(const std::vector<double>& row, bool blank_nan = false);
   const std::vector<std::string>& header() const { return header_; }
   std::size_t rows() const { return rows_; }
   /// Every value added, row after row (in-memory readers, e.g. the Python package: the same

@@ -160,7 +160,9 @@ Json replay_json(const Case& c, const RunResult& r) {
           {"restart", state_json(*c.material.model, f.state, f.F)}};
 }
 
-std::vector<std::string> output_files() { return {"response.csv", "meta.json", "replay.json"}; }
+std::vector<std::string> output_files() {
+  return {"response.csv", "meta.json", "replay.json", "cycles.csv"};
+}
 
 void write_outputs(const Case& c, const RunResult& r, const std::string& dir) {
   namespace fs = std::filesystem;
@@ -168,7 +170,8 @@ void write_outputs(const Case& c, const RunResult& r, const std::string& dir) {
   r.table.write(path("response.csv"));
   if (!r.cycles.empty()) {
     CsvTable cycles(cycles_header());
-    for (const CycleRecord& rec : r.cycles) cycles.add_row(cycle_row(rec));
+    // A cycle cut by a stop has no second reversal: an empty cell (docs/interface.md).
+    for (const CycleRecord& rec : r.cycles) cycles.add_row(cycle_row(rec), true);
     cycles.write(path("cycles.csv"));
   }
   if (r.failure) atomic_write(path("replay.json"), replay_json(c, r).dump(2) + "\n");

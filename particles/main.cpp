@@ -64,8 +64,9 @@ int run(const geo::CommandLine& cl) {
   const geo::particles::RunConfig cfg = geo::particles::read_run_config(cl.input);
   for (const auto& w : cfg.material.warnings)
     if (!cl.quiet) std::fprintf(stderr, "particles: warning: %s\n", w.c_str());
-  geo::prepare_output_dir(cl.output_dir, cl.overwrite,
-                          {"history.csv", "meta.json", "particles.pvd", "particles_*.vtp"});
+  geo::prepare_output_dir(
+      cl.output_dir, cl.overwrite,
+      {"history.csv", "meta.json", "particles.pvd", "particles_*.vtp", "final_particles.csv"});
   const geo::particles::RunSummary r = geo::particles::run_particles(cfg, cl.output_dir, cl.quiet);
   return r.exit_code;
 }

@@ -17,7 +17,7 @@ std::string to_string(Method m) { return m == Method::sph ? "sph" : "ssph"; }
 namespace {
 
 /// Input limits (docs/interface.md, "Input limits").
-constexpr double kMaxHistoryRows = 1e6;  ///< rows of history.csv (|gamma| / every_gamma)
+constexpr double kMaxHistoryRows = 1e6;      ///< rows of history.csv (|gamma| / every_gamma)
 constexpr std::size_t kMaxSnapshots = 1000;  ///< output.snapshots entries (one .vtp file each)
 
 /// The lattice spacing must keep dx^2 (masses), 1/dx^3 (kernel gradients) and their products
@@ -28,23 +28,12 @@ void check_length(ObjectReader& s, const std::string& key, double dx) {
                     ", outside the admissible [1e-30, 1e30]");
 }
 
-/// Refuses a specimen whose particle arrays cannot fit in memory, before anything is allocated.
-/// Estimate: 1 kB a particle plus 60 B a neighbour (pi (support/dx)^2 of them), above the
-/// 1.4-2.7 kB a particle bench measured (docs/performance.md), against 80 % of the RAM or of
-/// the address-space limit (RLIMIT_AS), whichever is smaller.
+/// Refuses a specimen whose particle arrays cannot fit in memory, before anything is allocated
+/// (memory_shortfall: above the 1.4-2.7 kB a particle bench measured, docs/performance.md).
 void check_memory(ObjectReader& s, const RunConfig& c, double support_dx) {
   const double n = (c.nx + 2.0 * c.boundary_layers) * (c.ny + 2.0 * c.boundary_layers);
-  const double neighbours = 3.14159265358979 * support_dx * support_dx;
-  const double need = n * (1000.0 + 60.0 * neighbours);
-  double avail = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
-  rlimit lim{};
-  if (::getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
-    avail = std::min(avail, static_cast<double>(lim.rlim_cur));
-  if (need > 0.8 * avail)
-    s.fail("nx", std::to_string(static_cast<long>(n)) + " particles need about " +
-                     format_double(std::round(need / 1e6)) + " MB of memory, more than the " +
-                     format_double(std::round(0.8 * avail / 1e6)) +
-                     " MB available (80% of the RAM or of the address-space limit)");
+  const std::string why = memory_shortfall(n, support_dx);
+  if (!why.empty()) s.fail("nx", why);
 }
 
 /// Progress guard: the steps a run needs, (|gamma| / |shear_rate|) / dt0, with dt0 the rule of
@@ -69,8 +58,8 @@ void check_work(const RunConfig& c) {
     throw InputError(c.file, "/time_step/max_steps",
                      "the run needs about " + format_double(std::ceil(steps)) +
                          " steps (duration gamma/shear_rate = " + format_double(t_end) +
-                         ", initial dt = " + format_double(dt) + " from cfl = " +
-                         format_double(c.cfl) + "), more than max_steps = " +
+                         ", initial dt = " + format_double(dt) +
+                         " from cfl = " + format_double(c.cfl) + "), more than max_steps = " +
                          std::to_string(c.max_steps) + "; check cfl and shear_rate");
 }
 
@@ -271,7 +260,8 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
       o.ignore("snapshots");
     if (c.snapshots.size() > kMaxSnapshots)
       o.fail("snapshots", "lists " + std::to_string(c.snapshots.size()) +
-                              " snapshots, more than the limit of " + std::to_string(kMaxSnapshots));
+                              " snapshots, more than the limit of " +
+                              std::to_string(kMaxSnapshots));
     for (std::size_t i = 0; i < c.snapshots.size(); ++i) {
       const double g = c.snapshots[i];
       if (!(g / c.gamma_end >= 0.0) || std::abs(g) > std::abs(c.gamma_end) * (1 + 1e-12))
@@ -313,6 +303,20 @@ RunConfig parse_run_config(const Json& json, const std::string& file) {
       {"output", {{"every_gamma", c.every_gamma}, {"snapshots", c.snapshots}}},
       {"options", options_out}};
   return c;
+}
+
+std::string memory_shortfall(double n, double support_dx) {
+  const double neighbours = 3.14159265358979 * support_dx * support_dx;
+  const double need = n * (1000.0 + 60.0 * neighbours);
+  double avail = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
+  rlimit lim{};
+  if (::getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
+    avail = std::min(avail, static_cast<double>(lim.rlim_cur));
+  if (!(need > 0.8 * avail)) return "";
+  return format_double(std::round(n)) + " particles need about " +
+         format_double(std::round(need / 1e6)) + " MB of memory, more than the " +
+         format_double(std::round(0.8 * avail / 1e6)) +
+         " MB available (80% of the RAM or of the address-space limit)";
 }
 
 RunConfig read_run_config(const std::string& file) {

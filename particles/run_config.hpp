@@ -112,6 +112,11 @@ void read_run_options(ObjectReader& o, RunConfig& c, Json& out);
 /// Reads and validates a run file (a boundary-value file when it has "bodies",
 /// problem/bvp_config.hpp). Throws InputError.
 RunConfig read_run_config(const std::string& file);
+
+/// Empty when `n_particles` particles with a kernel support of `support_dx` lattice spacings
+/// fit in memory; otherwise the reason (the estimate in MB and what is available). Estimate:
+/// 1 kB a particle plus 60 B a neighbour, against 80 % of the RAM or of RLIMIT_AS.
+std::string memory_shortfall(double n_particles, double support_dx);
 /// The same from parsed JSON (`file` names it in messages and resolves relative paths).
 RunConfig parse_run_config(const Json& json, const std::string& file);
 

@@ -1,5 +1,6 @@
 #include "report/table.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -25,8 +26,12 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+/// An empty cell is a missing value (NaN): e.g. cycles.csv's reversal of a cut cycle.
 bool parse_number(const std::string& s, double& x) {
-  if (s.empty()) return false;
+  if (s.empty()) {
+    x = NAN;
+    return true;
+  }
   char* end = nullptr;
   x = std::strtod(s.c_str(), &end);  // accepts nan, inf, -inf
   return end == s.c_str() + s.size();

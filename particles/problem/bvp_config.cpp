@@ -9,6 +9,7 @@
 #include "particles/kernel.hpp"
 #include "particles/problem/problem.hpp"
 #include "particles/problem/region.hpp"
+#include "particles/run_config.hpp"
 
 namespace geo::particles::problem {
 
@@ -110,9 +111,14 @@ RunConfig parse_bvp_config(const Json& json, const std::string& file) {
   std::vector<PendingRegion> regions;  // every region so far (overlap check)
   Particles& P = pb->particles;
   // Fills a region, checks it is non-empty and overlaps no earlier region.
+  double n_estimate = 0.0;  // particles of all regions so far, from their areas
   auto fill = [&](ObjectReader& o, const std::string& label) {
     Region g = read_region(o, "region", dx);
     const std::string path = o.child_path("region");
+    n_estimate += g.area() / (dx * dx);  // checked before the lattice is filled
+    const std::string too_many = memory_shortfall(n_estimate, kern.support());
+    if (!too_many.empty())
+      throw InputError(file, path, "with dx = " + format_double(dx) + ", " + too_many);
     std::vector<LatticePoint> pts = fill_region(g, dx);
     if (pts.empty())
       throw InputError(file, path,

@@ -196,7 +196,13 @@ TEST_CASE("simple-shear runs reproduce the outputs of the engine before the rest
     const std::string status = read_text(ref + name + ".status.txt");
     INFO(name << ": " << r.output);
     CHECK(r.code == (status.rfind("breakdown", 0) == 0 ? 2 : 0));
-    CHECK(read_text(dir + "/out/history.csv") == read_text(ref + name + ".history.csv"));
+    // One documented change since 9b8cd9c (issue 14, class 12): row 0's dt is 0, not nan.
+    std::string expected = read_text(ref + name + ".history.csv");
+    const std::size_t row1 = expected.find('\n') + 1;
+    const std::size_t nan_dt = expected.find(",0,nan,", row1);  // step 0, dt nan
+    REQUIRE(nan_dt < expected.find('\n', row1));
+    expected.replace(nan_dt, 7, ",0,0,");
+    CHECK(read_text(dir + "/out/history.csv") == expected);
     const geo::Json meta = geo::parse_json_text(read_text(dir + "/out/meta.json"), "meta");
     CHECK(status == meta["status"].get<std::string>() + "\n" + meta.value("reason", "") + "\n");
   }
@@ -231,6 +237,8 @@ TEST_CASE("bad boundary-value input: exit 1 with the JSON path", "[problem][exe]
       {R"({"bodies": [ { "name": "c", "density": 2000, "material": { "model": "linear_elastic",
           "parameters": { "G": 1e6, "nu": 0.3 } }, "region": { "rectangle": [0, 0, 0.21, 1.0] } } ], "walls": null})",
        "/bodies/0/region/rectangle", "not a multiple of dx"},
+      // 2e11 particles: refused from the regions' areas before the lattice is filled.
+      {R"({"dx": 1e-6, "walls": null})", "/bodies/0/region", "MB of memory"},
   };
   int k = 0;
   for (const Case& c : cases) {
