@@ -237,7 +237,8 @@ void gravity_column(const BenchmarkSpec&, const RunView& v, BenchmarkRow& row, J
                                 {"rho_g", rho * g},
                                 {"H", H},
                                 {"y0", y0},
-                                {"k0", k0}});
+                                {"k0", k0},
+                                {"M", M}});
 }
 
 // --- oscillating plate (problems.md §2) ---------------------------------------------------
@@ -407,29 +408,56 @@ void aim_below(BenchmarkResult& r, const std::string& method, const std::string&
   r.aims.push_back(a);
 }
 
-/// "SSPH more accurate than SPH" on `key` at the finest spacing both methods ran.
-void aim_compare(BenchmarkResult& r, const std::string& key, const std::string& what) {
+/// True when `method` has a row with a value of `key` in this benchmark.
+bool has_method(const BenchmarkResult& r, const std::string& method) {
+  for (const auto& row : r.rows)
+    if (row.method == method) return true;
+  return false;
+}
+
+/// The comparison methods of the claim: SSPH against each of these that the benchmark ran.
+constexpr const char* kOthers[] = {"sph", "tlsph"};
+
+/// "SSPH more accurate than `other`" on `key` at the finest spacing both methods ran.
+void aim_compare(BenchmarkResult& r, const std::string& key, const std::string& what,
+                 const std::string& other) {
   BenchmarkAim a;
-  a.text = "SSPH more accurate than SPH in " + what + " (same spacing)";
+  a.text = "SSPH more accurate than " + method_name(other) + " in " + what + " (same spacing)";
+  a.claim = what;
+  a.other = other;
   const BenchmarkRow *s = nullptr, *p = nullptr;
   for (const auto& row : r.rows) {
     if (row.method != "ssph" || !std::isfinite(row.value(key))) continue;
-    for (const auto& other : r.rows)
-      if (other.method == "sph" && std::isfinite(other.value(key)) &&
-          std::fabs(other.dx - row.dx) <= 1e-9 * row.dx && (!s || row.dx < s->dx))
-        s = &row, p = &other;
+    for (const auto& o : r.rows)
+      if (o.method == other && std::isfinite(o.value(key)) &&
+          std::fabs(o.dx - row.dx) <= 1e-9 * row.dx && (!s || row.dx < s->dx))
+        s = &row, p = &o;
   }
   if (!s) {
     a.verdict = "NOT TESTED";
-    a.evidence = "no SPH and SSPH runs at the same spacing with this number";
+    a.evidence = "no " + method_name(other) + " and SSPH runs at the same spacing with this number";
   } else {
     const double es = std::fabs(s->value(key)), ep = std::fabs(p->value(key));
     a.verdict = es < ep ? "MET" : "NOT MET";
     a.evidence = "dx = " + num(s->dx, 3) + ": SSPH " + pct(s->value(key), 3) + " (" + s->run +
-                 "), SPH " + pct(p->value(key), 3) + " (" + p->run + ")" +
-                 (ep > 0 ? "; ratio SSPH/SPH " + num(es / ep, 3) : "");
+                 "), " + method_name(other) + " " + pct(p->value(key), 3) + " (" + p->run + ")" +
+                 (ep > 0 ? "; ratio SSPH/" + method_name(other) + " " + num(es / ep, 3) : "");
   }
   r.aims.push_back(a);
+}
+
+/// aim_compare against every other method the benchmark ran (SPH always: its absence is
+/// reported as NOT TESTED).
+void aim_compare(BenchmarkResult& r, const std::string& key, const std::string& what) {
+  for (const char* o : kOthers)
+    if (std::string(o) == "sph" || has_method(r, o)) aim_compare(r, key, what, o);
+}
+
+/// The methods whose own aims are judged: SSPH and SPH always, tlsph where it ran.
+std::vector<std::string> judged_methods(const BenchmarkResult& r) {
+  std::vector<std::string> m = {"ssph", "sph"};
+  if (has_method(r, "tlsph")) m.push_back("tlsph");
+  return m;
 }
 
 void judge(BenchmarkResult& r) {
@@ -437,13 +465,13 @@ void judge(BenchmarkResult& r) {
   const Json& p = b.params;
   if (!p.value("aims", true)) return;
   if (b.kind == "strip_footing") {
-    for (const char* m : {"ssph", "sph"}) {
+    for (const auto& m : judged_methods(r)) {
       aim_below(r, m, "q_mean_error", p["aim_mean"].get<double>(), "|mean q/s_u / (2+π) − 1|");
       aim_below(r, m, "oscillation", p["aim_oscillation"].get<double>(), "oscillation");
     }
     aim_compare(r, "q_mean_error", "the mean q/s_u");
   } else if (b.kind == "gravity_column") {
-    for (const char* m : {"ssph", "sph"}) {
+    for (const auto& m : judged_methods(r)) {
       aim_below(r, m, "sig_yy_error", p["aim_sig_yy"].get<double>(), "σ_yy error / ρgH");
       aim_below(r, m, "sig_xx_error", p["aim_sig_xx"].get<double>(), "σ_xx error / ρgH");
       aim_below(r, m, "u_y_error", p["aim_u_y"].get<double>(), "u_y error / max u_y");
@@ -451,8 +479,10 @@ void judge(BenchmarkResult& r) {
     aim_compare(r, "sig_yy_error_top", "σ_yy in the top (free-surface) row");
     aim_compare(r, "sig_xx_error_top", "σ_xx in the top (free-surface) row");
     aim_compare(r, "sig_yy_error", "σ_yy at every particle");
+    aim_compare(r, "sig_xx_error", "σ_xx at every particle");
+    aim_compare(r, "u_y_error", "u_y at every particle");
   } else if (b.kind == "oscillating_plate") {
-    for (const char* m : {"ssph", "sph"}) {
+    for (const auto& m : judged_methods(r)) {
       aim_below(r, m, "period_error", p["aim_period"].get<double>(), "|T / T_theory − 1|");
       const double need = p["min_periods"].get<double>();
       const BenchmarkRow* row = finest(r, m, "periods");
@@ -466,7 +496,7 @@ void judge(BenchmarkResult& r) {
     }
     aim_compare(r, "period_error", "the period");
   } else if (b.kind == "column_collapse") {
-    for (const char* m : {"ssph", "sph"}) {
+    for (const auto& m : judged_methods(r)) {
       aim_below(r, m, "profile_misfit", p["aim_misfit"].get<double>(), "P_d");
       aim_below(r, m, "wall_height_error", p["aim_wall_height"].get<double>(),
                 "|height at the wall / experiment − 1|");
@@ -479,7 +509,7 @@ void judge(BenchmarkResult& r) {
 }  // namespace
 
 std::string method_name(const std::string& method) {
-  return method == "ssph" ? "SSPH" : method == "sph" ? "SPH" : method;
+  return method == "ssph" ? "SSPH" : method == "sph" ? "SPH" : method == "tlsph" ? "TLSPH" : method;
 }
 
 double BenchmarkRow::value(const std::string& key) const {
@@ -548,7 +578,8 @@ std::vector<BenchmarkResult> analyse_benchmarks(const ReportSpec& spec,
     const std::map<std::string, std::string> captions = {
         {"strip_footing", "q/s_u against settlement/B with the Prandtl load 2 + π (dashed)"},
         {"gravity_column",
-         "σ_yy and σ_xx against depth at every body particle; lines: the closed form"},
+         "errors of σ_yy, σ_xx (% of ρgH) and u_y (% of max |u_y|) against the closed form at "
+         "every body particle, against depth; dashed: the aims"},
         {"oscillating_plate",
          "tip deflection against time; dashed: the theory's sine of the theory period with "
          "the run's initial tip speed"},
@@ -604,26 +635,28 @@ std::string benchmarks_markdown(const std::vector<BenchmarkResult>& results) {
     }
   }
   // The paper's claim on these problems: SSPH more accurate than SPH (where the supports are
-  // incomplete: free surfaces, walls, corners). All comparisons MET -> REPRODUCED, some ->
+  // incomplete: free surfaces, walls, corners), and here also than TLSPH, the method a user
+  // would otherwise pick. Per compared method: all comparisons MET -> REPRODUCED, some ->
   // PARTLY REPRODUCED, none -> NOT REPRODUCED (the thresholds are the aims above).
-  int met = 0, tested = 0;
-  std::ostringstream rows;
-  for (const auto& r : results)
-    for (const auto& a : r.aims) {
-      if (a.text.rfind("SSPH more accurate", 0) != 0 || a.verdict == "NOT TESTED") continue;
-      ++tested;
-      met += a.verdict == "MET";
-      rows << "| " << r.spec->name << " | " << cell(a.text.substr(31)) << " | "
-           << (a.verdict == "MET" ? "yes" : "no") << " | " << cell(a.evidence) << " |\n";
-    }
-  if (tested > 0) {
-    md << "### Claim on the benchmarks: SSPH is more accurate than SPH\n\n**"
+  for (const char* other : kOthers) {
+    int met = 0, tested = 0;
+    std::ostringstream rows;
+    for (const auto& r : results)
+      for (const auto& a : r.aims) {
+        if (a.claim.empty() || a.other != other || a.verdict == "NOT TESTED") continue;
+        ++tested;
+        met += a.verdict == "MET";
+        rows << "| " << r.spec->name << " | " << cell(a.claim) << " | "
+             << (a.verdict == "MET" ? "yes" : "no") << " | " << cell(a.evidence) << " |\n";
+      }
+    if (tested == 0) continue;
+    md << "### Claim on the benchmarks: SSPH is more accurate than " << method_name(other)
+       << "\n\n**"
        << (met == tested ? "REPRODUCED"
            : met > 0     ? "PARTLY REPRODUCED"
                          : "NOT REPRODUCED")
-       << "** (" << met << " of " << tested
-       << " comparisons at equal spacing favour SSPH)\n\n| benchmark | in | SSPH better | "
-          "evidence |\n|---|---|---|---|\n"
+       << "** (" << met << " of " << tested << " comparisons at equal spacing favour SSPH)\n\n"
+       << "| benchmark | in | SSPH better | evidence |\n|---|---|---|---|\n"
        << rows.str() << "\n";
   }
   return md.str();

@@ -40,6 +40,8 @@ struct BenchmarkAim {
   std::string text;      ///< what is aimed at
   std::string verdict;   ///< MET | NOT MET | NOT TESTED
   std::string evidence;  ///< the numbers
+  std::string claim;     ///< for an "SSPH more accurate" aim: the quantity compared; else empty
+  std::string other;     ///< for such an aim: the method SSPH is compared with
 };
 
 struct BenchmarkResult {
@@ -51,7 +53,7 @@ struct BenchmarkResult {
   std::string caption;
 };
 
-/// "SSPH" / "SPH" for the input's method string.
+/// "SSPH" / "SPH" / "TLSPH" for the input's method string.
 std::string method_name(const std::string& method);
 
 /// `out_dir`: the report folder (figure data paths are relative to it).

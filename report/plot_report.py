@@ -390,28 +390,39 @@ def bench_strip_footing(fig_spec, dpi):
 
 
 def bench_gravity_column(fig_spec, dpi):
-    """sigma_yy and sigma_xx against depth at every particle, closed form as lines."""
+    """Errors against the closed form at every particle, against depth: sigma_yy and sigma_xx
+    as % of rho g H, u_y as % of max |u_y| (problems.md §1; the measures of benchmarks.cpp).
+    The values themselves lie on the closed form to the width of a line, so the errors are what
+    a reader can compare; dashed: the aims."""
     runs = [c for s in fig_spec["series"] for c in s["profiles"]]
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), squeeze=False)
+    fig, axes = plt.subplots(1, 3, figsize=(12, 4.4), squeeze=False, sharey=True)
     markers = "osd^v<>"
+    p = fig_spec.get("params", {})
     for k, c in enumerate(runs):
         d = read_csv(c["csv"])
-        depth = c["H"] - (d["Y"] - c["y0"])
-        for ax, q in zip(axes[0], ["sig_yy", "sig_xx"]):
-            ax.plot(d[q] / 1e3, depth, **series_style(k, markers[k % len(markers)]),
-                    label=c["label"])
-    if runs:
-        c = runs[0]
-        z = np.linspace(0, c["H"], 50)
-        axes[0][0].plot(-c["rho_g"] * z / 1e3, z, color="black", lw=1.2, label="closed form")
-        axes[0][1].plot(-c["k0"] * c["rho_g"] * z / 1e3, z, color="black", lw=1.2,
-                        label="closed form")
-    for ax, name in zip(axes[0], ["σ_yy (kPa)", "σ_xx (kPa)"]):
+        y = d["Y"] - c["y0"]
+        H, rg = c["H"], c["rho_g"]
+        depth = H - y
+        s_yy = -rg * (H - y)
+        u_y = -(rg / c["M"]) * (H * y - 0.5 * y * y)
+        u_scale = rg * H * H / (2.0 * c["M"])
+        err = [100 * (d["sig_yy"] - s_yy) / (rg * H),
+               100 * (d["sig_xx"] - c["k0"] * s_yy) / (rg * H),
+               100 * ((d["y"] - d["Y"]) - u_y) / u_scale]
+        for ax, e in zip(axes[0], err):
+            ax.plot(e, depth, **series_style(k, markers[k % len(markers)]), label=c["label"])
+    names = ["σ_yy error (% of ρgH)", "σ_xx error (% of ρgH)", "u_y error (% of max |u_y|)"]
+    aims = [p.get("aim_sig_yy"), p.get("aim_sig_xx"), p.get("aim_u_y")]
+    for ax, name, aim in zip(axes[0], names, aims):
         ax.set_xlabel(name)
-        ax.set_ylabel("depth H − Y (m)")
-        ax.invert_yaxis()
+        ax.axvline(0.0, color="black", lw=0.8)
+        if aim:
+            for sgn in (-1, 1):
+                ax.axvline(100 * sgn * aim, color="0.4", lw=0.8, ls="--")
         ax.grid(True, lw=0.3, color="0.85")
-        ax.legend(fontsize=7)
+    axes[0][0].set_ylabel("depth H − Y (m)")
+    axes[0][0].invert_yaxis()
+    axes[0][0].legend(fontsize=7)
     return fig
 
 
