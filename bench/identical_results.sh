@@ -8,8 +8,8 @@
 #
 #   bench/identical_results.sh OLD_PARTICLES NEW_PARTICLES [WORK_DIR]
 #
-# Compares history.csv, every snapshot (.vtp) and meta.json's status, reason, gamma reached
-# and step count. Exit 0 when everything is identical, 1 otherwise.
+# Compares history.csv (the columns both builds write), every snapshot (.vtp), final_particles.csv
+# and meta.json's status, reason, gamma reached and step count. Exit 0 when everything is identical, 1 otherwise.
 set -euo pipefail
 old=$(realpath "$1")
 new=$(realpath "$2")
@@ -58,10 +58,31 @@ for run in "$work"/runs/*.json; do
     "$bin" "$run" -o "$work/$exe/$name" -q || true
   done
   same=1
-  for f in "$work/old/$name"/history.csv "$work/old/$name"/final_particles.csv "$work/old/$name"/*.vtp; do
+  for f in "$work/old/$name"/final_particles.csv "$work/old/$name"/*.vtp; do
     [ -e "$f" ] || continue
     cmp -s "$f" "$work/new/$name/$(basename "$f")" || { same=0; echo "DIFFERENT: $name/$(basename "$f")"; }
   done
+  # history.csv: the columns both have, field by field as text (a column added by the new
+  # build is listed, not a difference).
+  if [ -e "$work/old/$name/history.csv" ]; then
+    python3 - "$work/old/$name/history.csv" "$work/new/$name/history.csv" "$name" <<'PY' || same=0
+import csv, sys
+try:
+    a, b = (list(csv.reader(open(p))) for p in sys.argv[1:3])
+except FileNotFoundError:
+    print("DIFFERENT:", sys.argv[3] + "/history.csv missing"); sys.exit(1)
+common = [c for c in a[0] if c in b[0]]
+ia, ib = [a[0].index(c) for c in common], [b[0].index(c) for c in common]
+added = [c for c in b[0] if c not in a[0]]
+removed = [c for c in a[0] if c not in b[0]]
+if added: print("columns added:", sys.argv[3], added)
+same = len(a) == len(b) and not removed and all(
+    [r[i] for i in ia] == [s[j] for j in ib] for r, s in zip(a[1:], b[1:]))
+if not same:
+    print("DIFFERENT:", sys.argv[3] + "/history.csv", "removed columns" if removed else "")
+    sys.exit(1)
+PY
+  fi
   python3 - "$work/old/$name/meta.json" "$work/new/$name/meta.json" <<'PY' || same=0
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])

@@ -62,7 +62,8 @@ ProblemObserver::ProblemObserver(const RunFile& run, const Simulation& sim)
 }
 
 std::vector<std::string> ProblemObserver::columns() const {
-  std::vector<std::string> h = {"t", "kinetic_energy", "potential_energy", "max_speed"};
+  std::vector<std::string> h = {"t",         "kinetic_energy", "potential_energy",
+                                "max_speed", "momentum_x",     "momentum_y"};
   for (const auto& g : group_names_) {
     h.push_back(g + "_fx");
     h.push_back(g + "_fy");
@@ -78,8 +79,9 @@ std::vector<std::string> ProblemObserver::columns() const {
 
 std::vector<double> ProblemObserver::row(const Simulation& sim) const {
   const Diagnostics d = sim.diagnostics();
-  std::vector<double> row = {sim.time(), d.kinetic_energy, sim.potential_energy(),
-                             sim.max_body_speed()};
+  const Vec2 p = sim.body_momentum();
+  std::vector<double> row = {
+      sim.time(), d.kinetic_energy, sim.potential_energy(), sim.max_body_speed(), p(0), p(1)};
   for (const Vec2& f : sim.group_forces()) {
     row.push_back(f(0));
     row.push_back(f(1));

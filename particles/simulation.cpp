@@ -290,6 +290,8 @@ long Simulation::stress_floor_resets() const {
 
 double Simulation::max_body_speed() const { return measures::max_body_speed(d_); }
 
+Vec2 Simulation::body_momentum() const { return measures::body_momentum(d_); }
+
 Probe Simulation::probe() const { return measures::probe(d_, probe_, *model_); }
 
 Diagnostics Simulation::diagnostics() const {

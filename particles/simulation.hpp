@@ -103,6 +103,8 @@ class Simulation {
   /// Material updates replaced by the options.stress_floor reset so far (all body particles).
   long stress_floor_resets() const;
   double max_body_speed() const;
+  /// Sum over body particles of m v (per unit thickness).
+  Vec2 body_momentum() const;
   double dx() const { return dx_; }
   double h() const { return kernel_.h(); }
   double mass() const { return mass_; }

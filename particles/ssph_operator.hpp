@@ -26,6 +26,7 @@ enum SolveMode : signed char {
   kSolveRegularised = 3,  ///< the 5 x 5 system with Tikhonov / truncated-SVD regularisation
   kSolveSph = 4,          ///< SPH weights V_b grad W_ab (ill_conditioned "sph", engine/weights.cpp)
   kSolveGraded = 5,       ///< graded: a blend of the orders (graded_gradient_weights)
+  kSolveIsolated = 6,     ///< no neighbour in the support: no gradient (engine/weights.cpp)
 };
 
 struct SolveSettings {

@@ -36,7 +36,8 @@ int fallback_count(const std::vector<signed char>& mode, int n_free) {
   int n = 0;
   for (int a = 0; a < n_free; ++a)
     n += static_cast<int>(mode[a] == kSolveFirstOrder || mode[a] == kSolveRegularised ||
-                          mode[a] == kSolveSph || mode[a] == kSolveGraded);
+                          mode[a] == kSolveSph || mode[a] == kSolveGraded ||
+                          mode[a] == kSolveIsolated);
   return n;
 }
 
@@ -113,6 +114,12 @@ double max_body_speed(const engine::ParticleData& d) {
   double m = 0.0;
   for (int a = 0; a < d.n_free; ++a) m = std::max(m, std::hypot(d.vx[a], d.vy[a]));
   return m;
+}
+
+Vec2 body_momentum(const engine::ParticleData& d) {
+  Vec2 p = Vec2::Zero();
+  for (int a = 0; a < d.n_free; ++a) p += d.m[a] * Vec2(d.vx[a], d.vy[a]);
+  return p;
 }
 
 }  // namespace geo::particles::measures

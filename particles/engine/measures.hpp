@@ -57,5 +57,7 @@ Probe probe(const engine::ParticleData& d, const std::vector<int>& particles,
 /// Sum over body particles of -m g . x.
 double potential_energy(const engine::ParticleData& d, const Vec2& gravity);
 double max_body_speed(const engine::ParticleData& d);
+/// Sum over body particles of m v (linear momentum per unit thickness, kg/s per m).
+Vec2 body_momentum(const engine::ParticleData& d);
 
 }  // namespace geo::particles::measures

@@ -134,9 +134,17 @@ template <bool kOnly>
 void PairForces::artificial_viscosity(const engine::ParticleData& d,
                                       const operators::NeighbourTable& t, int a, int only,
                                       double& axa, double& aya) const {
-  // Monaghan (1992) artificial viscosity Pi_ab, added as -sum_b rho_b Pi_ab G_ab.
+  // Monaghan (1992) artificial viscosity Pi_ab, added as -sum_b rho_b Pi_ab G_ab. With SPH
+  // weights m_a rho_b G_ab = m_a m_b grad W_ab: the pair forces are equal and opposite. With a
+  // corrected gradient they are not (G_ba != -(V_a/V_b) G_ab), and the viscosity alone breaks
+  // the adjoint form's momentum conservation (tests/particles/test_column_collapse.cpp). So the
+  // adjoint form uses the pair's antisymmetric part, f_a = -sum_b Pi_ab A_ab with
+  //   A_ab = (m_a rho_b G_ab - m_b rho_a G_ba) / 2 = -A_ba,
+  // which is m_a m_b grad W_ab again for SPH weights; partners without a row (dummies,
+  // prescribed particles) keep m_a rho_b G_ab, as in adjoint_divergence.
   const std::size_t off = t.row(a);
   const double h = kernel_.h(), ra = d.rho[a];
+  const int n_free = d.n_free;
   for (int k = 0; k < t.count[a]; ++k) {
     const int b = t.idx[off + k];
     if constexpr (kOnly)
@@ -147,8 +155,16 @@ void PairForces::artificial_viscosity(const engine::ParticleData& d,
     const double mu = h * vr / (xab * xab + yab * yab + 0.01 * h * h);
     const double pi_ab =
         (-alpha_ * 0.5 * (d.c[a] + d.c[b]) * mu + beta_ * mu * mu) / (0.5 * (ra + d.rho[b]));
-    axa -= d.rho[b] * pi_ab * t.gx[off + k];
-    aya -= d.rho[b] * pi_ab * t.gy[off + k];
+    const int kb = adjoint_ && b < n_free ? t.rev[off + k] : -1;
+    if (kb >= 0) {
+      const std::size_t ob = t.row(b) + kb;
+      const double cb = d.m[b] * ra / d.m[a];
+      axa -= 0.5 * pi_ab * (d.rho[b] * t.gx[off + k] - cb * t.gx[ob]);
+      aya -= 0.5 * pi_ab * (d.rho[b] * t.gy[off + k] - cb * t.gy[ob]);
+    } else {
+      axa -= d.rho[b] * pi_ab * t.gx[off + k];
+      aya -= d.rho[b] * pi_ab * t.gy[off + k];
+    }
   }
 }
 

@@ -57,6 +57,9 @@ RowResult sph_weights(const Candidates& c, const Kernel& kernel, bool kernel_cor
 
 RowResult ssph_weights(const Candidates& c, const Kernel& kernel, const SolveSettings& solve,
                        Row row) {
+  // A particle alone (thrown out of the bulk): no stress gradient acts on it and its
+  // velocity gradient is zero, so it moves under the body force only (ballistic flight).
+  if (c.n == 0) return {kNaN, kSolveIsolated};
   if (solve.ill == IllConditioned::graded) {
     // The SPH gradient first: graded_gradient_weights's zeroth-order level, overwritten.
     sph_gradient<true>(c, kernel, row);
@@ -78,6 +81,7 @@ RowResult ssph_weights(const Candidates& c, const Kernel& kernel, const SolveSet
 
 RowResult first_order_weights(const Candidates& c, const Kernel& kernel, double cond_limit,
                               Row row) {
+  if (c.n == 0) return {kNaN, kSolveIsolated};  // alone: as in ssph_weights
   kernel_weights(c, kernel, row);
   const double cond =
       first_order_gradient_weights(c.n, c.rx, c.ry, row.w, kernel.h(), row.gx, row.gy);

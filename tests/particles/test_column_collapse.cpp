@@ -31,7 +31,8 @@ const char* kColumn = R"({
   "options": { "artificial_viscosity": { "alpha": 0.1, "beta": 0.0 },
                "deformation_gradient": "incremental", "threads": 1 } })";
 
-/// Steps to t with the stable dt, landing on t (as the driver, particles/advance.cpp, does); false at a breakdown.
+/// Steps to t with the stable dt, landing on t (as the driver, particles/advance.cpp, does); false
+/// at a breakdown.
 bool advance_to(Simulation& s, double t) {
   while (true) {
     const double dt = s.stable_dt(), remaining = t - s.time();
@@ -193,4 +194,96 @@ TEST_CASE("SSPH with ill_conditioned \"sph\" everywhere is SPH", "[problem][coll
   CHECK(ssph.diagnostics().n_fallback == ssph.n_free());
   INFO("max |a| = " << amax << ", max |a_sph - a_ssph| = " << dmax);
   CHECK(dmax <= 1e-9 * amax);
+}
+
+namespace {
+
+/// Largest |ΔP − impulse| over `steps` steps of s, as a fraction of the weight's impulse M g t.
+/// The leapfrog kick of step n spans (dt_{n-1} + dt_n)/2 (dt_0/2 for the first,
+/// engine/time_step.cpp), so ΔP = Σ_a m_a Δv_a must equal that span times M g − Σ_groups
+/// F_group, F_group the force the body exerts on each wall (Simulation::group_forces, at the
+/// state the step starts from).
+double momentum_balance_error(Simulation& s, int steps) {
+  double m = 0.0;
+  for (int a = 0; a < s.n_free(); ++a) m += s.mass(a);
+  const Vec2 g(0.0, -9.81);
+  Vec2 impulse = Vec2::Zero();
+  const Vec2 p0 = s.body_momentum();
+  double worst = 0.0, dt_prev = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const double dt = s.stable_dt();
+    Vec2 f = m * g;
+    for (const Vec2& fg : s.group_forces()) f -= fg;
+    if (!s.step(dt)) return NAN;
+    impulse += (k == 0 ? 0.5 * dt : 0.5 * (dt_prev + dt)) * f;
+    dt_prev = dt;
+    const double scale = m * g.norm() * s.time();
+    worst = std::max(worst, (s.body_momentum() - p0 - impulse).norm() / scale);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "coarse collapse: linear momentum balances gravity and the walls' forces; an "
+    "ejected particle flies ballistically",
+    "[problem][collapse]") {
+  // The column plus one particle ("pebble") alone at x = (0.4, 0.15) m thrown at (1, 1) m/s:
+  // no neighbour, so only gravity acts on it (no breakdown, no fallback failure).
+  geo::Json j = geo::parse_json_text(kColumn, "column");
+  geo::Json pebble = j["bodies"][0];
+  pebble["name"] = "pebble";
+  pebble["region"] = {{"rectangle", {0.396, 0.146, 0.404, 0.154}}};
+  pebble.erase("initial_stress");
+  pebble["initial_velocity"] = {1.0, 1.0};
+  j["bodies"].push_back(pebble);
+  struct Case {
+    const char* name;
+    geo::Json patch;
+    double tolerance;  // of the momentum balance, fraction of M g t; 0: not checked
+  };
+  // The adjoint form's pairs are equal and opposite for any weights (docs/particles.md §3.5),
+  // the artificial viscosity's too (its antisymmetric pair form, engine/pair_forces.cpp):
+  // momentum to round-off. SPH's sum form is pairwise in m_a m_b grad W_ab only with the
+  // volumes V_b = m_b/rho_b of the step's own densities; the weights carry those of the
+  // neighbour build, one density update earlier (measured 1.2e-5 of M g t here). SSPH's sum
+  // form (the collapse files) is not pairwise at all: not checked, only its pebble.
+  const geo::Json av = {{"alpha", 0.1}, {"beta", 0.0}};
+  auto ssph = [&](const char* ill, double cond, const char* divergence) {
+    geo::Json o = {{"artificial_viscosity", av},
+                   {"deformation_gradient", "incremental"},
+                   {"threads", 1},
+                   {"ill_conditioned", ill},
+                   {"fallback_cond", cond},
+                   {"divergence", divergence}};
+    return geo::Json{{"method", "ssph"}, {"options", o}};
+  };
+  const geo::Json sph_adjoint = {{"method", "sph"}, {"options", {{"divergence", "adjoint"}}}};
+  const Case cases[] = {
+      {"sph (sum form)", {{"method", "sph"}}, 1e-4},
+      {"sph adjoint", sph_adjoint, 1e-10},
+      {"ssph sum, sph fallback (the collapse files)", ssph("sph", 20, "sum"), 0.0},
+      {"ssph adjoint, sph fallback", ssph("sph", 20, "adjoint"), 1e-10},
+      {"ssph adjoint, first_order", ssph("first_order", 20, "adjoint"), 1e-10},
+      {"ssph adjoint, graded", ssph("graded", 25, "adjoint"), 1e-10},
+  };
+  for (const Case& c : cases) {
+    geo::Json jc = j;
+    jc.merge_patch(c.patch);
+    Simulation s = make_simulation(parse_run_file(jc, test_file()));
+    REQUIRE(s.n_free() == 301);
+    const int p = s.n_free() - 1;  // the pebble: last body in file order
+    REQUIRE(s.X()[p] == Approx(0.4));
+    const double x0 = s.x()[p], y0 = s.y()[p];
+    const double err = momentum_balance_error(s, 400);
+    INFO(c.name << ": momentum balance error " << err << " of M g t, t = " << s.time());
+    if (c.tolerance > 0.0) CHECK(err < c.tolerance);
+    // Ballistic: x = x0 + t, y = y0 + t − g t²/2 to the integrator's round-off (leapfrog is
+    // exact for a constant acceleration), and its stress untouched.
+    const double t = s.time();
+    CHECK(s.x()[p] == Approx(x0 + t).margin(1e-12));
+    CHECK(s.y()[p] == Approx(y0 + t - 0.5 * 9.81 * t * t).margin(1e-12));
+    CHECK(s.n_free() == 301);
+  }
 }
