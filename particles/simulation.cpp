@@ -36,7 +36,9 @@ Simulation::Simulation(const Numerics& config, problem::Problem pb)
   else
     ops_.build_current(d_);
   for (int a = 0; a < d_.n_op; ++a) {
-    if (ops_.mode()[a] != kSolveFailed) continue;
+    // A first-order fallback that failed too (kSolveZerothOrder) is a support too small for
+    // the lattice here, as a failed solve: refused. Isolated particles are not.
+    if (ops_.mode()[a] != kSolveFailed && ops_.mode()[a] != kSolveZerothOrder) continue;
     const std::string where =
         "(" + std::to_string(d_.li[a]) + ", " + std::to_string(d_.lj[a]) + ")";
     throw InputError(

@@ -27,6 +27,7 @@ enum SolveMode : signed char {
   kSolveSph = 4,          ///< SPH weights V_b grad W_ab (ill_conditioned "sph", engine/weights.cpp)
   kSolveGraded = 5,       ///< graded: a blend of the orders (graded_gradient_weights)
   kSolveIsolated = 6,     ///< no neighbour in the support: no gradient (engine/weights.cpp)
+  kSolveZerothOrder = 7,  ///< first_order failed too: the zero-sum SPH gradient (weights.cpp)
 };
 
 struct SolveSettings {

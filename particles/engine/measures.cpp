@@ -37,7 +37,7 @@ int fallback_count(const std::vector<signed char>& mode, int n_free) {
   for (int a = 0; a < n_free; ++a)
     n += static_cast<int>(mode[a] == kSolveFirstOrder || mode[a] == kSolveRegularised ||
                           mode[a] == kSolveSph || mode[a] == kSolveGraded ||
-                          mode[a] == kSolveIsolated);
+                          mode[a] == kSolveIsolated || mode[a] == kSolveZerothOrder);
   return n;
 }
 

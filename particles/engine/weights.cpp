@@ -75,6 +75,23 @@ RowResult ssph_weights(const Candidates& c, const Kernel& kernel, const SolveSet
     // Where cond K > fallback_cond (free surface, few neighbours): the SPH gradient.
     sph_gradient<false>(c, kernel, row);
     out.mode = kSolveSph;
+  } else if (r.mode == kSolveFailed && solve.ill == IllConditioned::first_order) {
+    // Too few neighbours for the 2 x 2 system too (one or two, in a line): the zeroth-order
+    // level of the graded operator, the SPH gradient made zero-sum, g_b - w_b sum g / sum w
+    // (exact for constants; zero for a single neighbour).
+    sph_gradient<false>(c, kernel, row);
+    double sgx = 0.0, sgy = 0.0, sw = 0.0;
+    for (int k = 0; k < c.n; ++k) {
+      sgx += row.gx[k];
+      sgy += row.gy[k];
+      sw += row.w[k];
+    }
+    if (sw > 0.0)
+      for (int k = 0; k < c.n; ++k) {
+        row.gx[k] -= row.w[k] * sgx / sw;
+        row.gy[k] -= row.w[k] * sgy / sw;
+      }
+    out.mode = kSolveZerothOrder;
   }
   return out;
 }
