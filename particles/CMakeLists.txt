@@ -2,13 +2,13 @@ add_library(geo_particles STATIC
   kernel.cpp cell_list.cpp skin_list.cpp ssph_operator.cpp deformation.cpp material_update.cpp
   simulation.cpp stabilisation.cpp free_surface.cpp
   problem/problem.cpp problem/simple_shear.cpp problem/region.cpp problem/boundary_value.cpp
-  problem/initial_velocity.cpp
+  problem/initial_velocity.cpp problem/free_surface_ghosts.cpp
   input_checks.cpp numerics_reader.cpp run_file.cpp
   shear_observer.cpp problem_observer.cpp snapshot.cpp run_output.cpp driver.cpp advance.cpp
   checkpoint.cpp simulation_checkpoint.cpp run_checkpoint.cpp
   engine/particle_data.cpp engine/neighbour_table.cpp engine/weights.cpp engine/operators.cpp
   engine/kinematics.cpp engine/momentum_stress.cpp engine/pair_forces.cpp engine/walls.cpp
-  engine/stress_fit.cpp engine/time_step.cpp engine/state_update.cpp engine/checks.cpp engine/measures.cpp
+  engine/stress_fit.cpp engine/free_surface_ghosts.cpp engine/time_step.cpp engine/state_update.cpp engine/checks.cpp engine/measures.cpp
   residual/load_run.cpp residual/residual.cpp residual/particle_class.cpp residual/summary.cpp)
 target_include_directories(geo_particles PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(geo_particles PUBLIC geo_models geo_common Eigen3::Eigen

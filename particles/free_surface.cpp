@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "particles/cell_list.hpp"
+#include "particles/engine/free_surface_ghosts.hpp"
 #include "particles/simulation.hpp"
 
 namespace geo::particles {
@@ -13,6 +14,8 @@ std::vector<double> renormalisation_lambda_min(const Simulation& sim) {
   const Kernel& k = sim.kernel();
   const double R = k.support(), R2 = R * R;
   const std::vector<double>&x = sim.x(), &y = sim.y();
+  const std::vector<problem::Group>& groups = sim.problem().groups;
+  const engine::ParticleData& d = sim.particle_data();
   std::vector<double> lambda(nf, std::numeric_limits<double>::quiet_NaN());
   for (int b = 0; b < n; ++b)
     if (!std::isfinite(x[b]) || !std::isfinite(y[b])) return lambda;  // a broken state
@@ -21,7 +24,7 @@ std::vector<double> renormalisation_lambda_min(const Simulation& sim) {
   for (int a = 0; a < nf; ++a) {
     double m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
     cells.for_each_candidate(x[a], y[a], [&](int b) {
-      if (b == a) return;
+      if (b == a || walls::is_ghost(groups, d, b)) return;
       const double rx = x[b] - x[a], ry = y[b] - y[a], r2 = rx * rx + ry * ry;
       if (r2 >= R2 || r2 == 0.0) return;
       const double r = std::sqrt(r2);

@@ -4,11 +4,11 @@
 /// Comput. Phys. 229:3652, Sec. 2.1): lambda_a = the smallest eigenvalue of the
 /// renormalisation matrix B_a^-1 = sum_b V_b (x_b - x_a) (x) grad_a W_ab (symmetric part),
 /// summed over every particle within the support (body and dummy: a face against a wall is not
-/// free); lambda ~ 1 in the interior and ~ 0.5 on a flat surface. A body particle is on the
-/// free surface if lambda_a < threshold (Marrone's 0.75; the second, geometric scan of their
-/// Sec. 2.2, for 0.2 < lambda <= 0.75, is not done). Cubic spline, h = 1.2 dx, square
-/// lattice: 0.495 in the surface row, 0.934 in the row below, 0.292 at a convex corner,
-/// 0.991 inside.
+/// free; the free-surface ghosts, option free_surface "ghost", are left out); lambda ~ 1 in the
+/// interior and ~ 0.5 on a flat surface. A body particle is on the free surface if lambda_a <
+/// threshold (Marrone's 0.75; the second, geometric scan of their Sec. 2.2, for 0.2 < lambda <=
+/// 0.75, is not done). Cubic spline, h = 1.2 dx, square lattice: 0.495 in the surface row, 0.934 in
+/// the row below, 0.292 at a convex corner, 0.991 inside.
 #include <vector>
 
 namespace geo::particles {

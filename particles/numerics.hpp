@@ -52,6 +52,11 @@ enum class FFormula { corrected, as_printed };
 /// rule on dF/dt = L F), for flows in which particles change neighbours and F from
 /// reference-position differences loses meaning (current configuration only).
 enum class FOperator { eq11, gradient, incremental };
+/// Free surfaces: none (the operator's own truncated support; the adjoint form imposes the
+/// zero traction weakly at the outer centres) or ghost: ghost particles beyond the surface
+/// whose stress makes the traction zero on the body's surface dx/2 beyond the outer centres
+/// (problem/free_surface_ghosts.hpp, engine/free_surface_ghosts.hpp; docs/particles.md §3.7).
+enum class FreeSurface { none, ghost };
 
 /// tlsph's default hourglass coefficient (Options::hourglass; docs/particles.md,
 /// "Total-Lagrangian SPH": chosen from the measured plate period and stability).
@@ -66,6 +71,7 @@ struct Options {
   KSolver solver = KSolver::ldlt;
   FFormula f_formula = FFormula::corrected;
   FOperator f_operator = FOperator::eq11;
+  FreeSurface free_surface = FreeSurface::none;
   double cond_limit = 1e12;      ///< K numerically singular above this (breakdown)
   double fallback_cond = 1e6;    ///< ill_conditioned treatment above this
   double regularization = 1e-6;  ///< Tikhonov mu / lambda_max, or TSVD relative tolerance

@@ -56,6 +56,12 @@ void read_options(ObjectReader& o, Numerics& c, Json& out) {
     require_for_tlsph(o, op.ill_conditioned == IllConditioned::none, "ill_conditioned",
                       "no SSPH fallback (ill_conditioned \"none\")");
   }
+  op.free_surface = pick<FreeSurface>(o, "free_surface", {"none", "ghost"}, "none");
+  if (op.free_surface == FreeSurface::ghost && op.f_operator == FOperator::incremental)
+    o.fail("free_surface",
+           "\"ghost\" cannot be combined with deformation_gradient \"incremental\" (a flow "
+           "whose surface moves through the lattice; the ghosts follow a surface that keeps its "
+           "particles)");
   if (op.f_formula == FFormula::as_printed && op.f_operator != FOperator::eq11)
     o.fail("f_formula", "\"as_printed\" applies to deformation_gradient \"eq11\" only");
   if (op.f_operator == FOperator::incremental && op.configuration == Configuration::reference)
@@ -129,6 +135,7 @@ void read_options(ObjectReader& o, Numerics& c, Json& out) {
   if (op.stab.kernel_correction || op.stab.as_epsilon > 0.0 || op.stab.xsph_epsilon > 0.0)
     out.update(stab_out);
   if (op.stress_floor > 0.0) out["stress_floor"] = op.stress_floor;
+  if (op.free_surface == FreeSurface::ghost) out["free_surface"] = "ghost";
 }
 
 }  // namespace

@@ -46,7 +46,8 @@ ProblemObserver::ProblemObserver(const RunFile& run, const Simulation& sim)
     : output_names_(output_names(run.problem)),
       n_total_(static_cast<int>(run.problem.particles.size())) {
   const problem::Problem& pb = run.problem;
-  for (const auto& g : pb.groups) group_names_.push_back(g.name);
+  // The engine's groups: the run file's, and the free-surface ghosts' (option free_surface).
+  for (const auto& g : sim.problem().groups) group_names_.push_back(g.name);
   for (const auto& p : pb.probes) {
     const int a = problem::nearest_body_particle(sim.X(), sim.Y(), sim.n_free(), p.point);
     probes_.push_back(a);
@@ -56,8 +57,12 @@ ProblemObserver::ProblemObserver(const RunFile& run, const Simulation& sim)
                            {"reference_position", {sim.X()[a], sim.Y()[a]}},
                            {"body", pb.bodies[sim.body(a)].name}};
   }
-  for (int a = sim.n_free(); a < sim.n_total(); ++a)
-    (sim.kind(a) == problem::Kind::wall ? n_wall_ : n_prescribed_)++;
+  for (int a = sim.n_free(); a < sim.n_total(); ++a) {
+    if (sim.problem().groups[sim.group(a)].contact == problem::Contact::traction_free)
+      ++n_ghost_;
+    else
+      (sim.kind(a) == problem::Kind::wall ? n_wall_ : n_prescribed_)++;
+  }
   for (int a = 0; a < sim.n_free(); ++a) body_mass_ += sim.mass(a);
 }
 
@@ -122,6 +127,7 @@ void ProblemObserver::meta(const Simulation& sim, const RunStats& stats, Json& m
   particles["wall"] = n_wall_;
   particles["prescribed"] = n_prescribed_;
   particles["total"] = n_total_;
+  if (n_ghost_ > 0) particles["free_surface_ghosts"] = n_ghost_;  // not in total
   particles["body_mass"] = body_mass_;
   m["time_step"]["rule"] =
       "dt = min(cfl h / max(c_p + |v|), 0.25 sqrt(h/|g|), 1/alpha_damping, max_dt), recomputed "

@@ -27,7 +27,7 @@ class ProblemObserver : public Observer {
   std::vector<std::string> probe_names_;
   std::vector<int> probes_;  ///< the probes' particles
   Json probe_meta_ = Json::object();
-  int n_wall_ = 0, n_prescribed_ = 0, n_total_ = 0;
+  int n_wall_ = 0, n_prescribed_ = 0, n_total_ = 0, n_ghost_ = 0;
   double body_mass_ = 0.0;
 };
 

@@ -6,12 +6,17 @@
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "particles/engine/step_status.hpp"
+#include "particles/problem/free_surface_ghosts.hpp"
 
 namespace geo::particles {
 
 Simulation::Simulation(const Numerics& config, problem::Problem pb)
     : cfg_(config),
-      pb_(std::move(pb)),
+      pb_(config.options.free_surface == FreeSurface::ghost
+              ? problem::with_free_surface_ghosts(
+                    std::move(pb), Kernel(config.kernel, config.h_over_dx * pb.dx).support(),
+                    config.file)
+              : std::move(pb)),
       model_(pb_.bodies.at(0).material.model),
       kernel_(config.kernel, config.h_over_dx * pb_.dx),
       dx_(pb_.dx),
@@ -157,8 +162,10 @@ void Simulation::velocity_gradient_and_drift(double dt, double t1) {
       d_.y[a] += dt * (xsph ? d_.vy[a] + xsph_dv_[2 * a + 1] : d_.vy[a]);
     }
   }
-  // Non-body particles move on straight lines.
+  // Non-body particles move on straight lines; free-surface ghosts with their velocity.
   walls::Walls::move_prescribed(pb_.groups, d_, t1);
+  if (cfg_.options.free_surface == FreeSurface::ghost)
+    walls::Walls::drift_ghosts(pb_.groups, d_, dt);
 }
 
 void Simulation::operator_at_new_positions() {

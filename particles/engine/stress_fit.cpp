@@ -11,6 +11,10 @@ Stress4 StressFit::at(double x, double y, double xw, double yw) const {
   return s;
 }
 
+Vec2 StressFit::velocity_at(double x, double y, double xw, double yw) const {
+  return velocity + velocity_grad_x * (x - xw) + velocity_grad_y * (y - yw);
+}
+
 StressFit fit_body_stress(const engine::ParticleData& d, const operators::NeighbourTable& t, int w,
                           double h) {
   StressFit f;
@@ -43,6 +47,10 @@ StressFit fit_body_stress(const engine::ParticleData& d, const operators::Neighb
       f.grad_x[c] += om(1) / h * sig[c];
       f.grad_y[c] += om(2) / h * sig[c];
     }
+    const Vec2 vb(d.vx[b], d.vy[b]);
+    f.velocity += om(0) * vb;
+    f.velocity_grad_x += om(1) / h * vb;
+    f.velocity_grad_y += om(2) / h * vb;
   }
   f.ok = wabs <= kFitWeights;
   return f;

@@ -5,6 +5,7 @@
 /// basis [1, X/h, Y/h]), exact for a linear stress field (the geostatic state, any K0).
 #include <array>
 
+#include "particles/deformation.hpp"
 #include "particles/engine/neighbour_table.hpp"
 #include "particles/engine/particle_data.hpp"
 
@@ -28,8 +29,12 @@ struct StressFit {
   bool ok = false;             ///< the fit was well posed (kFitCond, kFitWeights)
   Stress4 value{};             ///< c = the fitted stress at x_w
   Stress4 grad_x{}, grad_y{};  ///< G [stress/length]
+  /// The same fit of the body velocity (the ghosts beyond a free surface, walls.hpp).
+  Vec2 velocity = Vec2::Zero(), velocity_grad_x = Vec2::Zero(), velocity_grad_y = Vec2::Zero();
   /// The fitted (linear) stress at (x, y); (xw, yw) = the dummy's position.
   Stress4 at(double x, double y, double xw, double yw) const;
+  /// The fitted velocity at (x, y).
+  Vec2 velocity_at(double x, double y, double xw, double yw) const;
 };
 
 /// The fit at dummy w from its table row, at the current positions.

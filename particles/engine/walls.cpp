@@ -42,6 +42,10 @@ void Walls::setup_normals(const std::vector<problem::Group>& groups, const engin
     v = n > 0.0 ? Vec2(v / n) : Vec2(Vec2::Zero());
   }
   for (int w = d.n_free; w < d.n_dummy_end; ++w) normal_[w] = sum[d.group[w]];
+  // Free-surface ghosts: one plane each (free_surface_ghosts.hpp).
+  planes_ = ghost_planes(groups, d, t);
+  for (int w = d.n_free; w < d.n_dummy_end; ++w)
+    if (planes_[w - d.n_free].source >= 0) normal_[w] = planes_[w - d.n_free].normal;
 }
 
 void Walls::prescribe_velocities(const std::vector<problem::Group>& groups,
@@ -56,14 +60,33 @@ void Walls::prescribe_velocities(const std::vector<problem::Group>& groups,
 void Walls::move_prescribed(const std::vector<problem::Group>& groups, engine::ParticleData& d,
                             double t) {
   for (int p = d.n_free; p < d.n_total; ++p) {
+    if (groups[d.group[p]].contact == problem::Contact::traction_free) continue;
     const Vec2 x = engine::group_position(groups[d.group[p]], d.X[p], d.Y[p], t);
     d.x[p] = x(0);
     d.y[p] = x(1);
   }
 }
 
+void Walls::drift_ghosts(const std::vector<problem::Group>& groups, engine::ParticleData& d,
+                         double dt) {
+  for (int p = d.n_free; p < d.n_dummy_end; ++p) {
+    if (!is_ghost(groups, d, p)) continue;
+    d.x[p] += dt * d.vx[p];
+    d.y[p] += dt * d.vy[p];
+  }
+}
+
 bool Walls::extrapolated_stress(const engine::ParticleData& d, const operators::NeighbourTable& t,
                                 int w, Mat2& S, double& szz) const {
+  Stress4 s{};
+  if (!fitted_stress(d, t, w, d.x[w], d.y[w], true, s)) return false;
+  S << s[0], s[3], s[3], s[1];
+  szz = s[2];
+  return true;
+}
+
+bool Walls::fitted_stress(const engine::ParticleData& d, const operators::NeighbourTable& t, int w,
+                          double px, double py, bool at_w, Stress4& s) const {
   // 1. The dummy's own first-order fit of the body stress (stress_fit.hpp), where well posed.
   // 2. Else (a dummy row that sees one body row only: the normal gradient is not determined;
   //    a diagonal corner beyond the body's edge) the Shepard average over the neighbouring
@@ -71,17 +94,16 @@ bool Walls::extrapolated_stress(const engine::ParticleData& d, const operators::
   //    still exact for a linear stress field.
   // 3. Else false: the caller keeps Adami's zeroth-order value.
   const int n_free = d.n_free;
-  Stress4 s{};
   const StressFit& own = fit_[w - n_free];
   if (own.ok) {
-    s = own.value;
+    s = at_w ? own.value : own.at(px, py, d.x[w], d.y[w]);
   } else {
     const std::size_t off = t.row(w);
     double sw = 0.0;
     for (int k = 0; k < t.count[w]; ++k) {
       const int q = t.idx[off + k];
       if (!d.is_dummy(q) || !fit_[q - n_free].ok) continue;
-      const Stress4 sq = fit_[q - n_free].at(d.x[w], d.y[w], d.x[q], d.y[q]);
+      const Stress4 sq = fit_[q - n_free].at(px, py, d.x[q], d.y[q]);
       const double wk = t.w[off + k];
       sw += wk;
       for (int c = 0; c < 4; ++c) s[c] += wk * sq[c];
@@ -89,9 +111,43 @@ bool Walls::extrapolated_stress(const engine::ParticleData& d, const operators::
     if (!(sw > 0.0)) return false;
     for (double& c : s) c /= sw;
   }
-  S << s[0], s[3], s[3], s[1];
-  szz = s[2];
   return true;
+}
+
+bool Walls::fitted_velocity(const std::vector<problem::Group>& groups,
+                            const engine::ParticleData& d, const operators::NeighbourTable& t,
+                            int w, Vec2& v) const {
+  const int n_free = d.n_free;
+  if (fit_[w - n_free].ok) {
+    v = fit_[w - n_free].velocity;
+    return true;
+  }
+  const std::size_t off = t.row(w);
+  double sw = 0.0;
+  Vec2 sv = Vec2::Zero();
+  for (int k = 0; k < t.count[w]; ++k) {
+    const int q = t.idx[off + k];
+    if (!d.is_dummy(q) || !is_ghost(groups, d, q) || !fit_[q - n_free].ok) continue;
+    sw += t.w[off + k];
+    sv += t.w[off + k] * fit_[q - n_free].velocity_at(d.x[w], d.y[w], d.x[q], d.y[q]);
+  }
+  if (!(sw > 0.0)) return false;
+  v = sv / sw;
+  return true;
+}
+
+void Walls::ghost_stress(const engine::ParticleData& d, const operators::NeighbourTable& t, int w,
+                         Mat2& S, double& szz) const {
+  // S: the body stress extrapolated to x_w (else the Shepard value it came in with); S_p: the
+  // same at the surface point x_p = x_w + e n; then the traction made odd across the plane.
+  extrapolated_stress(d, t, w, S, szz);
+  const GhostPlane& g = planes_[w - d.n_free];
+  const Vec2 n = current_normal(g, d);
+  Stress4 sp{};
+  Mat2 Sp = S;
+  if (fitted_stress(d, t, w, d.x[w] + g.depth * n(0), d.y[w] + g.depth * n(1), false, sp))
+    Sp << sp[0], sp[3], sp[3], sp[1];
+  S = traction_free_stress(S, Sp, n);
 }
 
 void Walls::update_dummies(const std::vector<problem::Group>& groups, engine::ParticleData& d,
@@ -110,10 +166,10 @@ void Walls::update_dummies(const std::vector<problem::Group>& groups, engine::Pa
   //   friction  no_slip while |sig~_nt| <= mu max(-sig~_nn, 0), else free_slip velocity and
   //             sig_nt = 2 sign(sig~_nt) mu |sig~_nn| - sig~_nt (face mean = the Coulomb limit).
   const int n_free = d.n_free;
-  if (stress) {
+  // The ghosts' velocity is the body's fitted one: their fits in either pass.
 #pragma omp parallel for if (parallel) schedule(static)
-    for (int w = n_free; w < d.n_dummy_end; ++w) fit_[w - n_free] = fit_body_stress(d, t, w, h_);
-  }
+  for (int w = n_free; w < d.n_dummy_end; ++w)
+    if (stress || planes_[w - n_free].source >= 0) fit_[w - n_free] = fit_body_stress(d, t, w, h_);
 #pragma omp parallel for if (parallel) schedule(static)
   for (int w = n_free; w < d.n_dummy_end; ++w) {
     const problem::Group& g = groups[d.group[w]];
@@ -148,6 +204,24 @@ void Walls::update_dummies(const std::vector<problem::Group>& groups, engine::Pa
     Mat2 S;
     S << sxx / sw - hyd, sxy / sw, sxy / sw, syy / sw - hyd;
     double szz_w = szz / sw - hyd;
+    if (planes_[w - n_free].source >= 0) {
+      // A free-surface ghost (free_surface_ghosts.hpp): the body's velocity and stress
+      // extrapolated, the traction made odd across the surface plane.
+      Vec2 v = vt;
+      fitted_velocity(groups, d, t, w, v);
+      d.vx[w] = v(0);
+      d.vy[w] = v(1);
+      if (!stress) continue;
+      ghost_stress(d, t, w, S, szz_w);
+      models::Mat3& s = d.state[w].stress;
+      s.setZero();
+      s(0, 0) = S(0, 0);
+      s(1, 1) = S(1, 1);
+      s(0, 1) = s(1, 0) = S(0, 1);
+      s(2, 2) = szz_w;
+      ms.refresh(w, s, d.L[w], d.rho[w]);
+      continue;
+    }
     if (stress) extrapolated_stress(d, t, w, S, szz_w);
     const Vec2 n = normal_[w], tw(-n(1), n(0));
     const double snn = n.dot(S * n), stt = tw.dot(S * tw), snt = n.dot(S * tw);

@@ -6,6 +6,7 @@
 /// Coulomb friction), with a first-order stress extrapolation where it is well posed.
 #include <vector>
 
+#include "particles/engine/free_surface_ghosts.hpp"
 #include "particles/engine/momentum_stress.hpp"
 #include "particles/engine/neighbour_table.hpp"
 #include "particles/engine/particle_data.hpp"
@@ -26,9 +27,13 @@ class Walls {
   /// Non-body particles: v = v0 + L (X - x0) (zero for walls).
   static void prescribe_velocities(const std::vector<problem::Group>& groups,
                                    engine::ParticleData& d);
-  /// Non-body particles at time t: x = X + t (v0 + L (X - x0)).
+  /// Non-body particles at time t: x = X + t (v0 + L (X - x0)); the free-surface ghosts are
+  /// left to drift_ghosts.
   static void move_prescribed(const std::vector<problem::Group>& groups, engine::ParticleData& d,
                               double t);
+  /// The free-surface ghosts drift with their (extrapolated) velocity: x += dt v.
+  static void drift_ghosts(const std::vector<problem::Group>& groups, engine::ParticleData& d,
+                           double dt);
   /// Dummy particles: velocity (and, if `stress`, stress and its momentum copy) from the body
   /// neighbours.
   void update_dummies(const std::vector<problem::Group>& groups, engine::ParticleData& d,
@@ -43,10 +48,21 @@ class Walls {
   /// body's (own fit, else the neighbouring dummies' fits at x_w); false if neither exists.
   bool extrapolated_stress(const engine::ParticleData& d, const operators::NeighbourTable& t, int w,
                            Mat2& S, double& szz) const;
+  /// The same fits evaluated at (px, py) (at_w: the point is x_w itself).
+  bool fitted_stress(const engine::ParticleData& d, const operators::NeighbourTable& t, int w,
+                     double px, double py, bool at_w, Stress4& s) const;
+  /// A ghost's velocity: its own velocity fit at x_w, else the neighbouring ghosts' fits at
+  /// x_w (Shepard average); false if neither exists.
+  bool fitted_velocity(const std::vector<problem::Group>& groups, const engine::ParticleData& d,
+                       const operators::NeighbourTable& t, int w, Vec2& v) const;
+  /// A ghost's stress (free_surface_ghosts.hpp) from the extrapolated S (in: Shepard S).
+  void ghost_stress(const engine::ParticleData& d, const operators::NeighbourTable& t, int w,
+                    Mat2& S, double& szz) const;
 
   Vec2 gravity_;
   double h_;
   std::vector<Vec2> normal_;
+  std::vector<GhostPlane> planes_;      ///< per dummy (index w - n_free): free-surface ghosts
   mutable std::vector<StressFit> fit_;  ///< per dummy (index w - n_free): scratch of the pass
 };
 

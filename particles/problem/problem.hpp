@@ -19,7 +19,8 @@ enum class Kind : signed char { body = 0, wall = 1, prescribed = 2 };
 
 /// Contact condition of a dummy-particle group (walls, and prescribed groups with the wall
 /// treatment): the dummy velocity and shear stress (particles/README.md, "Walls").
-enum class Contact { no_slip, free_slip, friction };
+/// traction_free: the ghosts beyond a free surface (free_surface_ghosts.hpp), not a wall.
+enum class Contact { no_slip, free_slip, friction, traction_free };
 
 /// Stress carried by a non-body group. homogeneous: one material point integrated along
 /// the group's affine deformation F = I + t L (the simple-shear ring); dummy: extrapolated

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "particles/engine/free_surface_ghosts.hpp"
 #include "particles/free_surface.hpp"
 #include "particles/simulation.hpp"
 
@@ -35,6 +36,7 @@ Classification classify(const Simulation& sim) {
     int filled = 0;  // bits as `open`
     for (int k = 0; k < sim.neighbor_count(a); ++k) {
       const int b = sim.neighbor(a, k);
+      if (walls::is_ghost(sim.problem().groups, sim.particle_data(), b)) continue;  // not a wall
       if (!sim.is_free(b)) ++c.boundary_neighbors[a];
       const double rx = x[b] - x[a], ry = y[b] - y[a];
       for (int d = 0; d < 4; ++d) {

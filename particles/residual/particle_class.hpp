@@ -4,7 +4,8 @@
 /// applies:
 ///  - corner: the lattice site next to the particle is empty in two orthogonal directions
 ///    (no particle of any kind within dx/2 of x_a + dx e for e = +-e_x and e = +-e_y);
-///  - wall_adjacent: a wall, dummy or prescribed particle is in the particle's support;
+///  - wall_adjacent: a wall, dummy or prescribed particle is in the particle's support (the
+///    free-surface ghosts of free_surface "ghost" excluded: they stand for the missing body);
 ///  - free_surface: the Marrone flag (free_surface.hpp, lambda < 0.75);
 ///  - interior: the rest (its support may still be truncated: the row below a surface).
 #include <string>
