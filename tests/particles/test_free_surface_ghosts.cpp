@@ -1,0 +1,227 @@
+// Traction-free surfaces with ghost particles (options.free_surface "ghost", issue 20;
+// problem/free_surface_ghosts.hpp, engine/free_surface_ghosts.hpp): where the ghosts are, the
+// residual of exact equilibrium fields whose traction vanishes on the body's true surface
+// (dx/2 beyond the outer centres), what they do to momentum, and the refused combinations.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "common/error.hpp"
+#include "common/json_input.hpp"
+#include "helpers.hpp"
+#include "particles/engine/free_surface_ghosts.hpp"
+#include "particles/residual/load_run.hpp"
+#include "particles/residual/particle_class.hpp"
+#include "particles/residual/residual.hpp"
+#include "particles/simulation.hpp"
+
+using namespace geo::particles;
+using namespace geo::particles::residual;
+
+namespace {
+
+std::string problem_file(const std::string& name) {
+  return std::string(GEO_SOURCE_DIR) + "/data/problems/" + name;
+}
+
+/// The shipped run file with a JSON merge patch, ready for `f`.
+LoadedRun shipped(const std::string& name, const std::string& patch, const FieldSpec& f) {
+  const std::string file = problem_file(name);
+  geo::Json j = geo::load_json_file(file);
+  j.merge_patch(geo::parse_json_text(patch, "patch"));
+  LoadedRun r = load_run(j, file);
+  prepare_problem(r.problem, f, file);
+  return r;
+}
+
+const char* kGhost = R"({"options": {"free_surface": "ghost"}})";
+
+bool ghost(const Simulation& s, int p) {
+  return walls::is_ghost(s.problem().groups, s.particle_data(), p);
+}
+
+/// Max |a|/g over the body particles whose reference y is that of the top row.
+double top_row_max(const Simulation& s, const Residual& r) {
+  double ymax = -1e300, m = 0.0;
+  for (int a = 0; a < s.n_free(); ++a) ymax = std::max(ymax, s.Y()[a]);
+  for (int a = 0; a < s.n_free(); ++a)
+    if (std::abs(s.Y()[a] - ymax) < 1e-9) m = std::max(m, r.error[a]);
+  return m;
+}
+
+double all_max(const Residual& r) {
+  double m = 0.0;
+  for (double e : r.error) m = std::max(m, e);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("ghosts: two layers above the gravity column's top, none against the walls", "[ghosts]") {
+  // dx = 0.02, support 2.4 dx: the empty sites at k dx < 2.4 dx above the 10 top-row
+  // particles (k = 1, 2); the sides and the base are walls. Normal -e_y into the body, depth
+  // (k - 1/2) dx beyond the surface y = 1.
+  FieldSpec f;
+  f.field = Field::geostatic;
+  LoadedRun run = shipped("gravity_column_ssph.json", kGhost, f);
+  Simulation s(run.numerics, std::move(run.problem));
+  int n = 0;
+  std::set<std::pair<long, long>> sites;
+  for (int w = s.n_free(); w < s.n_dummy_end(); ++w) {
+    if (!ghost(s, w)) continue;
+    ++n;
+    const double x = s.X()[w], y = s.Y()[w];
+    sites.insert({std::lround(x / 0.02 - 0.5), std::lround(y / 0.02 - 0.5)});
+    CHECK(x > 0.0);
+    CHECK(x < 0.2);
+    CHECK((std::abs(y - 1.01) < 1e-9 || std::abs(y - 1.03) < 1e-9));
+    CHECK(s.dummy_normal()[w](0) == 0.0);
+    CHECK(s.dummy_normal()[w](1) == -1.0);
+  }
+  CHECK(n == 20);
+  CHECK(sites.size() == 20);
+  // Without the option: no ghosts, the same groups as the file.
+  LoadedRun plain = shipped("gravity_column_ssph.json", "{}", f);
+  Simulation p(plain.numerics, std::move(plain.problem));
+  for (int w = p.n_free(); w < p.n_total(); ++w) CHECK_FALSE(ghost(p, w));
+  CHECK(p.problem().groups.size() + 1 == s.problem().groups.size());
+}
+
+TEST_CASE("ghosts: the geostatic residual of the column's top row is round-off",
+          "[ghosts][residual]") {
+  // sigma_yy = -rho g (y_s - y), y_s = dx/2 above the top row: the traction vanishes at the
+  // body's surface, and at the top-row centres sigma_yy = -rho g dx/2. With the ghosts the
+  // adjoint force (SSPH, Bonet–Lok SPH, tlsph) is exact at every particle; without them the
+  // weak zero traction sits at the centres and the top row's residual is of the order of g.
+  // The ghost above a top-row particle carries the odd image, sigma_yy = +rho g dx/2.
+  const double rho_g = 2000 * 9.81;
+  FieldSpec f;
+  f.field = Field::geostatic;
+  f.K0 = 0.3 / 0.7;
+  for (const char* file :
+       {"gravity_column_ssph.json", "gravity_column_sph.json", "gravity_column_tlsph.json"}) {
+    INFO(file);
+    LoadedRun a = shipped(file, kGhost, f);
+    Simulation s(a.numerics, std::move(a.problem));
+    const Residual r = evaluate(s, f);
+    CHECK(top_row_max(s, r) < 1e-11);
+    CHECK(all_max(r) < 1e-10);
+    for (int w = s.n_free(); w < s.n_dummy_end(); ++w) {
+      if (!ghost(s, w)) continue;
+      const double depth = s.Y()[w] - 1.0;  // beyond the surface y = 1
+      CHECK(s.states()[w].stress(1, 1) == Approx(rho_g * depth).epsilon(1e-9));
+      CHECK(s.states()[w].stress(0, 0) == Approx(f.K0 * rho_g * depth).epsilon(1e-9));
+      CHECK(std::abs(s.states()[w].stress(0, 1)) < 1e-9 * rho_g);
+    }
+    LoadedRun b = shipped(file, "{}", f);
+    Simulation w(b.numerics, std::move(b.problem));
+    const Residual rw = evaluate(w, f);
+    CHECK(top_row_max(w, rw) > 0.1);  // the weak surface at the centres: 0.25-0.37 g
+  }
+}
+
+TEST_CASE("ghosts: pure bending stays exact along the plate's span and at the clamp",
+          "[ghosts][residual]") {
+  // sigma_xx = k (y - y_c): traction-free on the top and bottom faces, so the ghosts there
+  // carry the linear field's continuation (sigma_xx extrapolated, sigma_yy = sigma_xy = 0),
+  // also beyond the clamp's edge (the surface continued past the wall). Exact up to four
+  // columns from the free end, where the field itself is not traction-free.
+  FieldSpec f;
+  f.field = Field::bending;
+  f.k = 1e4;
+  for (const char* patch :
+       {R"({"options": {"free_surface": "ghost"}})",
+        R"({"options": {"free_surface": "ghost", "divergence": "adjoint"}})",
+        R"({"options": {"free_surface": "ghost", "divergence": "difference"}})"}) {
+    INFO(patch);
+    LoadedRun run = shipped("oscillating_plate.json", patch, f);
+    Simulation s(run.numerics, std::move(run.problem));
+    const Residual r = evaluate(s, f);
+    double xmax = -1e300;
+    for (int a = 0; a < s.n_free(); ++a) xmax = std::max(xmax, s.X()[a]);
+    double span = 0.0;
+    for (int a = 0; a < s.n_free(); ++a)
+      if (s.X()[a] < xmax - 4.5 * s.dx()) span = std::max(span, r.error[a]);
+    CHECK(span < 1e-10);
+    int beyond_clamp = 0;
+    for (int w = s.n_free(); w < s.n_dummy_end(); ++w)
+      beyond_clamp += ghost(s, w) && s.X()[w] < 0.0;
+    CHECK(beyond_clamp > 0);
+  }
+}
+
+TEST_CASE("ghosts: the body's own pairs still cancel; the net force is the ghosts' traction",
+          "[ghosts][adjoint]") {
+  // The ghosts are not part of the body: momentum is exchanged with them (as with a wall), so
+  // a free block with random stresses has sum_a m_a a_a = -(force on the ghost group) to
+  // round-off, not zero. Not momentum-conserving by design: the ghost stress is an external
+  // traction condition (zero for a field whose surface traction vanishes).
+  geo::Json j = geo::parse_json_text(R"({
+    "schema_version": 1, "method": "ssph", "kernel": "cubic_spline", "h_over_dx": 1.2,
+    "dx": 0.1, "gravity": [0.0, 0.0],
+    "bodies": [ { "name": "block", "region": { "rectangle": [0.0, 0.0, 0.8, 0.8] },
+                  "material": { "model": "linear_elastic", "parameters": { "G": 1e6, "nu": 0.3 } },
+                  "density": 2000 } ],
+    "end": { "time": 1.0 },
+    "options": { "divergence": "adjoint", "free_surface": "ghost" } })",
+                                     "block");
+  LoadedRun r = load_run(j, test::test_file());
+  Simulation s(r.numerics, std::move(r.problem));
+  unsigned seed = 7;
+  auto u = [&] {
+    seed = seed * 1103515245u + 12345u;
+    return (static_cast<double>(seed >> 8) / 16777216.0 - 0.5) * 2e4;
+  };
+  for (int a = 0; a < s.n_free(); ++a) {
+    geo::models::Mat3 m = geo::models::Mat3::Zero();
+    m(0, 0) = u();
+    m(1, 1) = u();
+    m(0, 1) = m(1, 0) = u();
+    s.set_stress(a, m);
+  }
+  s.refresh_boundary();
+  s.compute_accelerations();
+  Vec2 p = Vec2::Zero();
+  double scale = 0.0;
+  for (int a = 0; a < s.n_free(); ++a) {
+    const Vec2 fa = s.mass(a) * Vec2(s.ax()[a], s.ay()[a]);
+    p += fa;
+    scale += fa.norm();
+  }
+  const std::vector<Vec2> g = s.group_forces();
+  REQUIRE(g.size() == 1);  // the ghosts' group only
+  CHECK((p + g[0]).norm() < 1e-12 * scale);
+  CHECK(p.norm() > 1e-6 * scale);
+}
+
+TEST_CASE("ghosts: refused with a release_time and with an incremental F, at their paths",
+          "[ghosts]") {
+  // The ghosts are built once on the initial surface: a gate released during the run (the
+  // column collapse) and flows in which particles change neighbours are outside the option.
+  {
+    geo::Json j = geo::load_json_file(problem_file("gravity_column.json"));
+    j.merge_patch(geo::parse_json_text(R"({"options": {"free_surface": "ghost"},
+        "prescribed": [ { "name": "gate", "region": { "rectangle": [0.06, 1.0, 0.14, 1.1] },
+                          "velocity": [0.0, 0.0], "release_time": 0.01 } ]})",
+                                       "patch"));
+    try {
+      LoadedRun r = load_run(j, problem_file("gravity_column.json"));
+      Simulation s(r.numerics, std::move(r.problem));
+      FAIL("accepted");
+    } catch (const geo::InputError& e) {
+      CHECK(e.path() == "/options/free_surface");
+      CHECK(std::string(e.what()).find("release_time") != std::string::npos);
+    }
+  }
+  geo::Json j = geo::load_json_file(problem_file("gravity_column.json"));
+  j.merge_patch(geo::parse_json_text(
+      R"({"options": {"free_surface": "ghost", "deformation_gradient": "incremental"}})", "p"));
+  try {
+    load_run(j, problem_file("gravity_column.json"));
+    FAIL("accepted");
+  } catch (const geo::InputError& e) {
+    CHECK(e.path() == "/options/free_surface");
+  }
+}
