@@ -7,6 +7,22 @@
 
 namespace geo::particles::walls {
 
+namespace {
+
+/// Dummy w's stress (in-plane S, out-of-plane szz) and its momentum copy.
+void store_stress(engine::ParticleData& d, forces::MomentumStress& ms, int w, const Mat2& S,
+                  double szz) {
+  models::Mat3& s = d.state[w].stress;
+  s.setZero();
+  s(0, 0) = S(0, 0);
+  s(1, 1) = S(1, 1);
+  s(0, 1) = s(1, 0) = S(0, 1);
+  s(2, 2) = szz;
+  ms.refresh(w, s, d.L[w], d.rho[w]);
+}
+
+}  // namespace
+
 Walls::Walls(const Vec2& gravity, double h) : gravity_(gravity), h_(h) {}
 
 void Walls::setup_normals(const std::vector<problem::Group>& groups, const engine::ParticleData& d,
@@ -213,13 +229,7 @@ void Walls::update_dummies(const std::vector<problem::Group>& groups, engine::Pa
       d.vy[w] = v(1);
       if (!stress) continue;
       ghost_stress(d, t, w, S, szz_w);
-      models::Mat3& s = d.state[w].stress;
-      s.setZero();
-      s(0, 0) = S(0, 0);
-      s(1, 1) = S(1, 1);
-      s(0, 1) = s(1, 0) = S(0, 1);
-      s(2, 2) = szz_w;
-      ms.refresh(w, s, d.L[w], d.rho[w]);
+      store_stress(d, ms, w, S, szz_w);
       continue;
     }
     if (stress) extrapolated_stress(d, t, w, S, szz_w);
@@ -240,13 +250,7 @@ void Walls::update_dummies(const std::vector<problem::Group>& groups, engine::Pa
     if (!stress) continue;
     const Mat2 Sw = snn * n * n.transpose() + stt * tw * tw.transpose() +
                     snt_w * (n * tw.transpose() + tw * n.transpose());
-    models::Mat3& s = d.state[w].stress;
-    s.setZero();
-    s(0, 0) = Sw(0, 0);
-    s(1, 1) = Sw(1, 1);
-    s(0, 1) = s(1, 0) = Sw(0, 1);
-    s(2, 2) = szz_w;
-    ms.refresh(w, s, d.L[w], d.rho[w]);
+    store_stress(d, ms, w, Sw, szz_w);
   }
 }
 

@@ -11,26 +11,14 @@
 #include "helpers.hpp"
 #include "particles/residual/load_run.hpp"
 #include "particles/simulation.hpp"
+#include "shipped_problem.hpp"
 
 using namespace geo::particles;
 using geo::particles::residual::LoadedRun;
 
 namespace {
 
-/// A free square elastic block [0, 0.8]^2 (no walls, no gravity) at dx = 0.8 / n.
-LoadedRun free_block(const std::string& patch, int n = 8) {
-  geo::Json j = geo::parse_json_text(R"({
-    "schema_version": 1, "method": "ssph", "kernel": "cubic_spline", "h_over_dx": 1.2,
-    "dx": 0.1, "gravity": [0.0, 0.0],
-    "bodies": [ { "name": "block", "region": { "rectangle": [0.0, 0.0, 0.8, 0.8] },
-                  "material": { "model": "linear_elastic", "parameters": { "G": 1e6, "nu": 0.3 } },
-                  "density": 2000 } ],
-    "end": { "time": 1.0 } })",
-                                     "block");
-  j["dx"] = 0.8 / n;
-  j.merge_patch(geo::parse_json_text(patch, "patch"));
-  return residual::load_run(j, test::test_file());
-}
+using test::free_block;
 
 Simulation make(const std::string& patch, int n = 8) {
   LoadedRun r = free_block(patch, n);
@@ -107,13 +95,8 @@ TEST_CASE("adjoint: linear and angular momentum of a free body to round-off", "[
   perturb(s, rng);
   random_stresses(s, rng);
   s.compute_accelerations();
-  Vec2 p = Vec2::Zero();
   double scale = 0.0;
-  for (int a = 0; a < s.n_free(); ++a) {
-    const Vec2 f = s.mass(a) * Vec2(s.ax()[a], s.ay()[a]);
-    p += f;
-    scale += f.norm();
-  }
+  const Vec2 p = test::net_force(s, &scale);
   CHECK(p.norm() < 1e-13 * scale);
 }
 

@@ -16,27 +16,18 @@
 #include "particles/residual/particle_class.hpp"
 #include "particles/residual/residual.hpp"
 #include "particles/simulation.hpp"
+#include "shipped_problem.hpp"
 
 using namespace geo::particles;
 using namespace geo::particles::residual;
 
 namespace {
 
-std::string problem_file(const std::string& name) {
-  return std::string(GEO_SOURCE_DIR) + "/data/problems/" + name;
-}
-
-/// The shipped run file with a JSON merge patch, ready for `f`.
-LoadedRun shipped(const std::string& name, const std::string& patch, const FieldSpec& f) {
-  const std::string file = problem_file(name);
-  geo::Json j = geo::load_json_file(file);
-  j.merge_patch(geo::parse_json_text(patch, "patch"));
-  LoadedRun r = load_run(j, file);
-  prepare_problem(r.problem, f, file);
-  return r;
-}
+using test::problem_file;
+using test::shipped;
 
 const char* kGhost = R"({"options": {"free_surface": "ghost"}})";
+const char* kNone = R"({"options": {"free_surface": "none"}})";  // the files may set "ghost"
 
 bool ghost(const Simulation& s, int p) {
   return walls::is_ghost(s.problem().groups, s.particle_data(), p);
@@ -83,7 +74,7 @@ TEST_CASE("ghosts: two layers above the gravity column's top, none against the w
   CHECK(n == 20);
   CHECK(sites.size() == 20);
   // Without the option: no ghosts, the same groups as the file.
-  LoadedRun plain = shipped("gravity_column_ssph.json", "{}", f);
+  LoadedRun plain = shipped("gravity_column_ssph.json", kNone, f);
   Simulation p(plain.numerics, std::move(plain.problem));
   for (int w = p.n_free(); w < p.n_total(); ++w) CHECK_FALSE(ghost(p, w));
   CHECK(p.problem().groups.size() + 1 == s.problem().groups.size());
@@ -115,7 +106,7 @@ TEST_CASE("ghosts: the geostatic residual of the column's top row is round-off",
       CHECK(s.states()[w].stress(0, 0) == Approx(f.K0 * rho_g * depth).epsilon(1e-9));
       CHECK(std::abs(s.states()[w].stress(0, 1)) < 1e-9 * rho_g);
     }
-    LoadedRun b = shipped(file, "{}", f);
+    LoadedRun b = shipped(file, kNone, f);
     Simulation w(b.numerics, std::move(b.problem));
     const Residual rw = evaluate(w, f);
     CHECK(top_row_max(w, rw) > 0.1);  // the weak surface at the centres: 0.25-0.37 g
@@ -158,16 +149,8 @@ TEST_CASE("ghosts: the body's own pairs still cancel; the net force is the ghost
   // a free block with random stresses has sum_a m_a a_a = -(force on the ghost group) to
   // round-off, not zero. Not momentum-conserving by design: the ghost stress is an external
   // traction condition (zero for a field whose surface traction vanishes).
-  geo::Json j = geo::parse_json_text(R"({
-    "schema_version": 1, "method": "ssph", "kernel": "cubic_spline", "h_over_dx": 1.2,
-    "dx": 0.1, "gravity": [0.0, 0.0],
-    "bodies": [ { "name": "block", "region": { "rectangle": [0.0, 0.0, 0.8, 0.8] },
-                  "material": { "model": "linear_elastic", "parameters": { "G": 1e6, "nu": 0.3 } },
-                  "density": 2000 } ],
-    "end": { "time": 1.0 },
-    "options": { "divergence": "adjoint", "free_surface": "ghost" } })",
-                                     "block");
-  LoadedRun r = load_run(j, test::test_file());
+  LoadedRun r =
+      test::free_block(R"({"options": {"divergence": "adjoint", "free_surface": "ghost"}})");
   Simulation s(r.numerics, std::move(r.problem));
   unsigned seed = 7;
   auto u = [&] {
@@ -183,13 +166,8 @@ TEST_CASE("ghosts: the body's own pairs still cancel; the net force is the ghost
   }
   s.refresh_boundary();
   s.compute_accelerations();
-  Vec2 p = Vec2::Zero();
   double scale = 0.0;
-  for (int a = 0; a < s.n_free(); ++a) {
-    const Vec2 fa = s.mass(a) * Vec2(s.ax()[a], s.ay()[a]);
-    p += fa;
-    scale += fa.norm();
-  }
+  const Vec2 p = test::net_force(s, &scale);
   const std::vector<Vec2> g = s.group_forces();
   REQUIRE(g.size() == 1);  // the ghosts' group only
   CHECK((p + g[0]).norm() < 1e-12 * scale);

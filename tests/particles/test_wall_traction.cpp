@@ -11,25 +11,14 @@
 #include "particles/residual/particle_class.hpp"
 #include "particles/residual/residual.hpp"
 #include "particles/simulation.hpp"
+#include "shipped_problem.hpp"
 
 using namespace geo::particles;
 using namespace geo::particles::residual;
 
 namespace {
 
-std::string problem_file(const std::string& name) {
-  return std::string(GEO_SOURCE_DIR) + "/data/problems/" + name;
-}
-
-/// The shipped run file with a JSON merge patch, ready for `f`.
-LoadedRun shipped(const std::string& name, const std::string& patch, const FieldSpec& f) {
-  const std::string file = problem_file(name);
-  geo::Json j = geo::load_json_file(file);
-  j.merge_patch(geo::parse_json_text(patch, "patch"));
-  LoadedRun r = load_run(j, file);
-  prepare_problem(r.problem, f, file);
-  return r;
-}
+using test::shipped;
 
 FieldSpec column_field() {
   FieldSpec f;

@@ -1,0 +1,55 @@
+#pragma once
+// Shipped run files of data/problems/ for the residual tests, and the net force of a body.
+#include <string>
+
+#include "common/json_input.hpp"
+#include "helpers.hpp"
+#include "particles/residual/load_run.hpp"
+#include "particles/residual/residual.hpp"
+#include "particles/simulation.hpp"
+
+namespace geo::particles::test {
+
+inline std::string problem_file(const std::string& name) {
+  return std::string(GEO_SOURCE_DIR) + "/data/problems/" + name;
+}
+
+/// The shipped run file with a JSON merge patch, ready for `f`.
+inline residual::LoadedRun shipped(const std::string& name, const std::string& patch,
+                                   const residual::FieldSpec& f) {
+  const std::string file = problem_file(name);
+  Json j = load_json_file(file);
+  j.merge_patch(parse_json_text(patch, "patch"));
+  residual::LoadedRun r = residual::load_run(j, file);
+  residual::prepare_problem(r.problem, f, file);
+  return r;
+}
+
+/// A free square elastic block [0, 0.8]^2 (no walls, no gravity) at dx = 0.8 / n.
+inline residual::LoadedRun free_block(const std::string& patch, int n = 8) {
+  Json j = parse_json_text(R"({
+    "schema_version": 1, "method": "ssph", "kernel": "cubic_spline", "h_over_dx": 1.2,
+    "dx": 0.1, "gravity": [0.0, 0.0],
+    "bodies": [ { "name": "block", "region": { "rectangle": [0.0, 0.0, 0.8, 0.8] },
+                  "material": { "model": "linear_elastic", "parameters": { "G": 1e6, "nu": 0.3 } },
+                  "density": 2000 } ],
+    "end": { "time": 1.0 } })",
+                           "block");
+  j["dx"] = 0.8 / n;
+  j.merge_patch(parse_json_text(patch, "patch"));
+  return residual::load_run(j, test_file());
+}
+
+/// sum_a m_a a_a over the body particles; *scale = sum_a |m_a a_a|.
+inline Vec2 net_force(const Simulation& s, double* scale) {
+  Vec2 p = Vec2::Zero();
+  *scale = 0.0;
+  for (int a = 0; a < s.n_free(); ++a) {
+    const Vec2 f = s.mass(a) * Vec2(s.ax()[a], s.ay()[a]);
+    p += f;
+    *scale += f.norm();
+  }
+  return p;
+}
+
+}  // namespace geo::particles::test
