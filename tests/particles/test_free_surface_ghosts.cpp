@@ -203,3 +203,39 @@ TEST_CASE("ghosts: refused with a release_time and with an incremental F, at the
     CHECK(e.path() == "/options/free_surface");
   }
 }
+
+TEST_CASE("ghosts: Eq. (G2) is the odd reflection of the traction for a linear field", "[ghosts]") {
+  // sigma(x) = C + x A + y B (random symmetric C, A, B), a plane through x_p with unit normal
+  // n, the ghost at x_w = x_p - e n and its mirror x_m = x_p + e n: (G2) gives
+  // sigma_nn(w) = -sigma_nn(x_m), sigma_nt(w) = -sigma_nt(x_m), sigma_tt(w) = sigma_tt(x_w).
+  unsigned seed = 3;
+  auto u = [&] {
+    seed = seed * 1103515245u + 12345u;
+    return static_cast<double>(seed >> 8) / 16777216.0 - 0.5;
+  };
+  auto sym = [&] {
+    Mat2 m;
+    m(0, 0) = u();
+    m(1, 1) = u();
+    m(0, 1) = m(1, 0) = u();
+    return m;
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    const Mat2 C = sym(), A = sym(), B = sym();
+    auto sigma = [&](const Vec2& x) { return Mat2(C + x(0) * A + x(1) * B); };
+    const double th = 6.283185307179586 * u();
+    const Vec2 n(std::cos(th), std::sin(th)), t(-n(1), n(0));
+    const Vec2 xp(u(), u());
+    const double e = 0.5 + u();
+    const Vec2 xw = xp - e * n, xm = xp + e * n;
+    const Mat2 s = walls::traction_free_stress(sigma(xw), sigma(xp), n);
+    CHECK(n.dot(s * n) == Approx(-n.dot(sigma(xm) * n)).margin(1e-13));
+    CHECK(n.dot(s * t) == Approx(-n.dot(sigma(xm) * t)).margin(1e-13));
+    CHECK(t.dot(s * n) == Approx(n.dot(s * t)).margin(1e-15));
+    CHECK(t.dot(s * t) == Approx(t.dot(sigma(xw) * t)).margin(1e-13));
+    // A field with zero traction on the plane is continued unchanged.
+    const Mat2 tt = t.dot(sigma(xp) * t) * t * t.transpose();  // only sigma_tt on the plane
+    const Mat2 s0 = walls::traction_free_stress(tt + (xw - xp).dot(n) * A, tt, n);
+    CHECK((s0 - (tt + (xw - xp).dot(n) * A)).norm() < 1e-14);
+  }
+}
