@@ -228,6 +228,9 @@ void Walls::update_dummies(const std::vector<problem::Group>& groups, engine::Pa
       d.vx[w] = v(0);
       d.vy[w] = v(1);
       if (!stress) continue;
+      // The hourglass term's F-bar = (F_a + F_w)/2: the ghost deforms with its source
+      // (a dummy's F = I would read a rotating body as hourglassing).
+      d.F[w] = d.F[planes_[w - n_free].source];
       ghost_stress(d, t, w, S, szz_w);
       store_stress(d, ms, w, S, szz_w);
       continue;
