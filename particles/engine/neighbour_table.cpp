@@ -38,6 +38,31 @@ void NeighbourTable::compact(int n) {
   gy.assign(size, 0.0);
 }
 
+void NeighbourTable::restride(int n, int new_stride) {
+  const std::size_t old_size = static_cast<std::size_t>(n) * stride;
+  const std::size_t size = static_cast<std::size_t>(n) * new_stride;
+  auto move_rows = [&](auto& v) {
+    if (v.size() != old_size) return;
+    if (new_stride < stride) {
+      // Front to back: the destination a * new_stride + k never passes the source.
+      for (int a = 0; a < n; ++a)
+        std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(a) * stride, count[a],
+                    v.begin() + static_cast<std::ptrdiff_t>(a) * new_stride);
+      v.resize(size);
+      v.shrink_to_fit();
+    } else {
+      std::remove_reference_t<decltype(v)> grown(size);
+      for (int a = 0; a < n; ++a)
+        std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(a) * stride, count[a],
+                    grown.begin() + static_cast<std::ptrdiff_t>(a) * new_stride);
+      v.swap(grown);
+    }
+  };
+  move_rows(idx);
+  for (auto* v : {&w, &gx, &gy, &g0x, &g0y}) move_rows(*v);
+  stride = new_stride;
+}
+
 void NeighbourTable::link_reverse(int n, bool parallel) {
   rev.assign(static_cast<std::size_t>(n) * stride, -1);
 #pragma omp parallel for if (parallel) schedule(static)

@@ -23,6 +23,10 @@ struct NeighbourTable {
   /// Reference configuration: shrinks the stride to the largest count (rows kept; gx, gy
   /// zeroed at the new size).
   void compact(int n);
+  /// Sets the stride to new_stride >= every count of rows 0..n-1, moving the rows (idx, w
+  /// and those of gx, gy, g0x, g0y sized for the old stride; the others are left empty) and
+  /// releasing the memory of a larger stride.
+  void restride(int n, int new_stride);
   /// Fills rev for the rows of particles 0..n-1 (a gather: each row searches its neighbours'
   /// rows; independent of the thread count). Supports are symmetric (the same cut-off
   /// distance both ways), so every b < n in a's row has a in its own.

@@ -64,6 +64,15 @@ void Operators::build_reference(const engine::ParticleData& d) {
 
 void Operators::build_current(const engine::ParticleData& d) {
   build(d, d.x, d.y, false, table_.gx, table_.gy);
+  if (!stride_fitted_) {
+    // The first build's stride came from the support area (generous): fit it to the largest
+    // neighbour count with a margin (a particle that outgrows it later grows it again).
+    int m = 1;
+    for (int a = 0; a < d.n_op; ++a) m = std::max(m, table_.count[a]);
+    const int fitted = m + std::max(kStrideMargin, m / 4);
+    if (fitted < table_.stride) table_.restride(d.n_op, fitted);
+    stride_fitted_ = true;
+  }
   if (reverse_) table_.link_reverse(d.n_op, parallel_);
 }
 

@@ -57,6 +57,9 @@ class Operators {
   /// Skin-list rebuilds so far (0 with set_skin(0) or in the reference configuration).
   long skin_rebuilds() const { return skin_ ? skin_->rebuilds() : 0; }
   static constexpr double kSkinFraction = 0.1;
+  /// The current configuration's stride after the first build: the largest neighbour count
+  /// plus max(kStrideMargin, a quarter of it).
+  static constexpr int kStrideMargin = 4;
 
   /// Adds the seconds of each build's neighbour search to *s from now on (nullptr: off).
   void set_search_clock(double* s) { search_seconds_ = s; }
@@ -85,6 +88,7 @@ class Operators {
   std::optional<SkinList> skin_{SkinList(kSkinFraction)};  ///< current configuration
   std::vector<double> vol_;                                ///< m / rho of the last build
   bool volumes_given_ = false;  ///< rebuild_current: vol_ is set, the build keeps it
+  bool stride_fitted_ = false;  ///< build_current has fitted the stride once
   /// SSPH, current configuration: the 1-norm condition estimate of K is deferred when a
   /// bound proves K regular enough (ssph_operator.hpp), and computed (bit-identically, from
   /// the same neighbour table and positions) only when asked (materialize_cond).
