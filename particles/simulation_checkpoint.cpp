@@ -37,6 +37,7 @@ void Simulation::restore_state(checkpoint::Reader& r) {
     if (a.size() != v->size()) throw checkpoint::Error("momentum stress of another size");
     *v = std::move(a);
   }
+  for (int p = 0; p < static_cast<int>(ms_.sxx.size()); ++p) ms_.refresh_over_rho(p, d_.rho[p]);
   r.section("stages");
   ts_.restore_signal_speed_cache(r.f64());
   std::vector<models::State> hs = r.states();

@@ -19,6 +19,17 @@ class MomentumStress {
 
   bool artificial_stress() const { return as_on_; }
   std::vector<double> sxx, syy, sxy;        ///< sigma + 2 eta D, in-plane
+  /// sxx, syy, sxy times 1 / rho (the partner's term of the sum-form divergence, one
+  /// division per particle instead of one per pair; bit-identical).
+  std::vector<double> qxx, qyy, qxy;
+  /// qxx, qyy, qxy of particle p from its sxx, syy, sxy and density (refresh does this;
+  /// after restoring sxx, syy, sxy from a checkpoint).
+  void refresh_over_rho(int p, double rho) {
+    const double ir = 1.0 / rho;
+    qxx[p] = sxx[p] * ir;
+    qyy[p] = syy[p] * ir;
+    qxy[p] = sxy[p] * ir;
+  }
   std::vector<double> as_xx, as_yy, as_xy;  ///< artificial stress R (when on)
 
  private:

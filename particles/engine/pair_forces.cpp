@@ -36,9 +36,9 @@ void PairForces::stress_divergence(const engine::ParticleData& d,
       const int b = t.idx[off + k];
       if constexpr (kOnly)
         if (d.group[b] != only) continue;
-      const double rb = d.rho[b], ib = 1.0 / rb;
-      const double txx = rb * cxx + s.sxx[b] * ib, tyy = rb * cyy + s.syy[b] * ib;
-      const double txy = rb * cxy + s.sxy[b] * ib;
+      const double rb = d.rho[b];  // s.qxx[b] = s.sxx[b] * (1 / rb), ...
+      const double txx = rb * cxx + s.qxx[b], tyy = rb * cyy + s.qyy[b];
+      const double txy = rb * cxy + s.qxy[b];
       const double gx = t.gx[off + k], gy = t.gy[off + k];
       axa += txx * gx + txy * gy;
       aya += txy * gx + tyy * gy;
