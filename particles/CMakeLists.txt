@@ -2,12 +2,12 @@ add_library(geo_particles STATIC
   kernel.cpp cell_list.cpp skin_list.cpp ssph_operator.cpp deformation.cpp material_update.cpp
   simulation.cpp stabilisation.cpp free_surface.cpp
   problem/problem.cpp problem/simple_shear.cpp problem/region.cpp problem/boundary_value.cpp
-  problem/initial_velocity.cpp
+  problem/initial_velocity.cpp problem/rigid_body.cpp
   input_checks.cpp numerics_reader.cpp run_file.cpp
-  shear_observer.cpp problem_observer.cpp snapshot.cpp run_output.cpp driver.cpp advance.cpp
+  shear_observer.cpp problem_observer.cpp rigid_history.cpp snapshot.cpp run_output.cpp driver.cpp advance.cpp
   checkpoint.cpp simulation_checkpoint.cpp run_checkpoint.cpp
   engine/particle_data.cpp engine/neighbour_table.cpp engine/weights.cpp engine/operators.cpp
-  engine/kinematics.cpp engine/momentum_stress.cpp engine/pair_forces.cpp engine/walls.cpp
+  engine/kinematics.cpp engine/momentum_stress.cpp engine/pair_forces.cpp engine/walls.cpp engine/wall_guard.cpp engine/rigid_contact.cpp
   engine/stress_fit.cpp engine/time_step.cpp engine/state_update.cpp engine/checks.cpp engine/measures.cpp
   residual/load_run.cpp residual/residual.cpp residual/particle_class.cpp residual/summary.cpp)
 target_include_directories(geo_particles PUBLIC ${CMAKE_SOURCE_DIR})

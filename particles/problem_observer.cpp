@@ -6,6 +6,7 @@
 
 #include "common/output.hpp"
 #include "particles/free_surface.hpp"
+#include "particles/rigid_history.hpp"
 
 namespace geo::particles {
 
@@ -59,6 +60,7 @@ ProblemObserver::ProblemObserver(const RunFile& run, const Simulation& sim)
   for (int a = sim.n_free(); a < sim.n_total(); ++a)
     (sim.kind(a) == problem::Kind::wall ? n_wall_ : n_prescribed_)++;
   for (int a = 0; a < sim.n_free(); ++a) body_mass_ += sim.mass(a);
+  rigid_columns_ = rigid_columns(sim);
 }
 
 std::vector<std::string> ProblemObserver::columns() const {
@@ -67,6 +69,7 @@ std::vector<std::string> ProblemObserver::columns() const {
     h.push_back(g + "_fx");
     h.push_back(g + "_fy");
   }
+  for (const std::string& c : rigid_columns_) h.push_back(c);
   for (const auto& p : probe_names_) {
     for (const char* q : kProbeQuantities) h.push_back(p + "_" + q);
     for (const std::string& o : output_names_) h.push_back(p + "_" + o);
@@ -84,6 +87,7 @@ std::vector<double> ProblemObserver::row(const Simulation& sim) const {
     row.push_back(f(0));
     row.push_back(f(1));
   }
+  append_rigid_row(sim, row);
   for (int p : probes_) {
     const models::Mat3& s = sim.states()[p].stress;
     row.insert(row.end(), {sim.x()[p], sim.y()[p], sim.vx()[p], sim.vy()[p], s(0, 0), s(1, 1),
@@ -127,6 +131,7 @@ void ProblemObserver::meta(const Simulation& sim, const RunStats& stats, Json& m
       "dt = min(cfl h / max(c_p + |v|), 0.25 sqrt(h/|g|), 1/alpha_damping, max_dt), recomputed "
       "every step";
   m["outputs"]["final_particles"] = "final_particles.csv";
+  rigid_meta(sim, m);
 }
 
 void ProblemObserver::finish(const Simulation& sim, const std::string& dir) const {

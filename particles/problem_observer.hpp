@@ -24,6 +24,7 @@ class ProblemObserver : public Observer {
  private:
   std::vector<std::string> output_names_;  ///< union of the bodies' model outputs
   std::vector<std::string> group_names_;
+  std::vector<std::string> rigid_columns_;  ///< rigid_history.hpp
   std::vector<std::string> probe_names_;
   std::vector<int> probes_;  ///< the probes' particles
   Json probe_meta_ = Json::object();

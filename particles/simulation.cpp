@@ -23,6 +23,7 @@ Simulation::Simulation(const Numerics& config, problem::Problem pb)
       ms_(cfg_.options),
       forces_(kernel_, cfg_.options, cfg_.method, dx_, gravity_),
       walls_(gravity_, kernel_.h()),
+      guard_(pb_.groups),
       ts_(cfg_, kernel_.h(), gravity_, pb_.damping),
       update_(pb_, cfg_) {
   mass_ = rho0_ * dx_ * dx_;  // per unit thickness
@@ -52,6 +53,7 @@ Simulation::Simulation(const Numerics& config, problem::Problem pb)
   walls_.update_dummies(pb_.groups, d_, ops_.table(), ms_, true, parallel_);
   ts_.invalidate();
   update_.update_wave_speeds(d_, parallel_);
+  contact_ = contact::RigidContact(pb_.rigid, d_, dx_, gravity_);
   pb_.particles = problem::Particles{};  // copied into the engine's arrays; free the memory
 }
 
@@ -121,6 +123,7 @@ void Simulation::forces_and_kick(double dt) {
       time_step::TimeStep::apply(d_, a, k);
     }
   }
+  if (contact_.active()) contact_.kick(d_, k.kick, time_);
   ts_.invalidate();
 }
 
@@ -159,6 +162,8 @@ void Simulation::velocity_gradient_and_drift(double dt, double t1) {
   }
   // Non-body particles move on straight lines.
   walls::Walls::move_prescribed(pb_.groups, d_, t1);
+  if (guard_.active()) guard_.apply(d_, dt, xsph ? xsph_dv_ : std::vector<double>{});
+  if (contact_.active()) contact_.drift(d_, dt);
 }
 
 void Simulation::operator_at_new_positions() {
@@ -233,7 +238,10 @@ void Simulation::fail(int particle, const std::string& reason) {
                       format_double(pb_.progress.at(time_)) + ", step " + std::to_string(steps_);
 }
 
-double Simulation::stable_dt() const { return ts_.stable_dt(d_, time_, parallel_); }
+double Simulation::stable_dt() const {
+  const double dt = ts_.stable_dt(d_, time_, parallel_);
+  return contact_.active() ? std::min(dt, contact_.stable_dt()) : dt;
+}
 
 void Simulation::set_position(int p, double x, double y) {
   ops_.materialize_cond(d_);

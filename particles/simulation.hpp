@@ -15,8 +15,11 @@
 ///     kick v^{n+1/2} = v^{n-1/2} + (dt_{n-1} + dt_n)/2 (a^n + g - alpha v^{n-1/2})
 ///     (engine/time_step.hpp)
 ///  3. walls: prescribed velocities, dummy velocities mirrored from the body (engine/walls.hpp)
+///     Rigid bodies (engine/rigid_contact.hpp): contact forces at x^n, their kick.
 ///  4. kinematics: L_A = grad v^{n+1/2} at x^n; drift x^{n+1} = x^n + dt v^{n+1/2} (XSPH: +
-///     the smoothed relative velocity, body only); prescribed particles on their lines
+///     the smoothed relative velocity, body only); prescribed particles on their lines; the
+///     wall guard (engine/wall_guard.hpp: no body particle ends inside a wall); rigid bodies'
+///     drift
 ///  5. operators: neighbours and weights at x^{n+1} (current configuration;
 ///     engine/operators.hpp)
 ///  6. state update: F^{n+1}, G = F^-T G0 (reference configuration), L = (L_A + L_B)/2,
@@ -37,8 +40,10 @@
 #include "particles/engine/pair_forces.hpp"
 #include "particles/engine/particle_data.hpp"
 #include "particles/engine/phase_times.hpp"
+#include "particles/engine/rigid_contact.hpp"
 #include "particles/engine/state_update.hpp"
 #include "particles/engine/time_step.hpp"
+#include "particles/engine/wall_guard.hpp"
 #include "particles/engine/walls.hpp"
 #include "particles/kernel.hpp"
 #include "particles/numerics.hpp"
@@ -69,7 +74,8 @@ class Simulation {
   const problem::Problem& problem() const { return pb_; }
 
   /// min(cfl * h / max_a (c_a + |v_a|), cfl * rho_min h^2 / (2 eta)) (the second with the
-  /// numerical viscosity eta only), capped by time_step.max_dt.
+  /// numerical viscosity eta only), capped by time_step.max_dt; with rigid bodies also the
+  /// contact's limit (RigidContact::stable_dt).
   double stable_dt() const;
   /// Advances by dt. Returns false on breakdown (then see breakdown(); the state is the one
   /// reached in the failing step).
@@ -136,6 +142,9 @@ class Simulation {
   const std::vector<signed char>& solve_mode() const { return ops_.mode(); }
   const std::vector<double>& spin_12() const { return d_.spin; }
   const std::vector<Vec2>& dummy_normal() const { return walls_.normals(); }
+  /// Rigid bodies in contact (their state, reaction) and the wall guard's counters.
+  const contact::RigidContact& rigid_contact() const { return contact_; }
+  const walls::WallGuard& wall_guard() const { return guard_; }
   int lattice_i(int p) const { return d_.li[p]; }
   int lattice_j(int p) const { return d_.lj[p]; }
   bool is_free(int p) const { return p < d_.n_free; }
@@ -215,6 +224,8 @@ class Simulation {
   forces::MomentumStress ms_;
   forces::PairForces forces_;
   walls::Walls walls_;
+  walls::WallGuard guard_;
+  contact::RigidContact contact_;
   time_step::TimeStep ts_;
   state_update::StateUpdate update_;
 

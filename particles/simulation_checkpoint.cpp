@@ -21,6 +21,11 @@ void Simulation::save_state(checkpoint::Writer& w) const {
   w.f64(ts_.signal_speed_cache());
   w.states(update_.homogeneous_states());
   w.f64s(ops_.volumes());
+  w.section("wall_guard");
+  w.i64(guard_.corrections());
+  w.f64(guard_.impulse()(0));
+  w.f64(guard_.impulse()(1));
+  if (contact_.active()) contact_.save(w);
 }
 
 void Simulation::restore_state(checkpoint::Reader& r) {
@@ -46,6 +51,11 @@ void Simulation::restore_state(checkpoint::Reader& r) {
   const std::vector<double> vol = r.f64s();
   if (static_cast<int>(vol.size()) < d_.n_total)
     throw checkpoint::Error("operator volumes of another size");
+  r.section("wall_guard");
+  const long corrections = r.i64();
+  const double jx = r.f64();
+  guard_.restore(corrections, Vec2(jx, r.f64()));
+  if (contact_.active()) contact_.restore(r);
   if (cfg_.options.configuration == Configuration::reference)
     ops_.map_reference_gradients(d_);
   else

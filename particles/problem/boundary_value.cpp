@@ -225,6 +225,9 @@ void read_boundary_value(ObjectReader& r, RunFile& run) {
     pb->bodies.push_back(std::move(body));
   }
   const double rho_default = pb->bodies[0].density;
+  read_rigid_bodies(
+      r, P, static_cast<int>(P.size()), [&](ObjectReader& o) { return name_of(o, names); },
+      pb->rigid);
 
   // Walls and prescribed groups: their particles, in group order (sorted below).
   struct GroupPts {
@@ -282,6 +285,10 @@ void read_boundary_value(ObjectReader& r, RunFile& run) {
                              " (the dummy layers must cover the support of the body particle "
                              "next to the wall)");
       g.rectangle = reg.shape == Region::Shape::rectangle;
+      if (g.rectangle) {
+        g.box_lo = reg.points[0];
+        g.box_hi = reg.points[1];
+      }
       o.finish();
       pb->groups.push_back(g);
       gpts.push_back({pts, dx * dx});

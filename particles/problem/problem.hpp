@@ -10,6 +10,7 @@
 
 #include "models/material.hpp"
 #include "particles/deformation.hpp"
+#include "particles/problem/rigid_body.hpp"
 
 namespace geo::particles::problem {
 
@@ -52,7 +53,8 @@ struct Group {
   /// The group's region is an axis-aligned rectangle: its faces have the normals +-e_x,
   /// +-e_y, and a wall's dummy normal is the face the body touches (engine/walls.hpp).
   bool rectangle = false;
-  std::string json_path;  ///< for messages
+  Vec2 box_lo = Vec2::Zero(), box_hi = Vec2::Zero();  ///< the rectangle (rectangle groups)
+  std::string json_path;                              ///< for messages
 };
 
 /// Structure of arrays, one entry per particle. Order: body particles first (body by body),
@@ -98,6 +100,7 @@ struct Problem {
   double dx = 0.0;
   std::vector<Body> bodies;
   std::vector<Group> groups;
+  std::vector<RigidBody> rigid;  ///< rigid bodies in contact (no particles; rigid_body.hpp)
   Particles particles;
   Vec2 gravity = Vec2::Zero();
   Damping damping;

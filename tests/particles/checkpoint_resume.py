@@ -2,7 +2,7 @@
 """Checkpoints and --resume of the particles executable (docs/interface.md, "Checkpoints").
 
 For short boundary-value runs (SPH and SSPH column collapses, one with a prescribed footing
-released half-way, a damped gravity column ending at rest) and simple shears (SPH, SSPH, the reference configuration), a run is killed (SIGKILL) at
+released half-way, one with a load-driven rigid contact footing, a damped gravity column ending at rest) and simple shears (SPH, SSPH, the reference configuration), a run is killed (SIGKILL) at
 several steps, resumed each time, and its outputs are compared byte for byte with an
 uninterrupted run's (meta.json without its wall-time keys). Also: SIGTERM -> exit 4, meta.json
 status "interrupted" -> resume -> identical; real SIGKILLs at random moments with timed
@@ -106,6 +106,13 @@ def case_files(src, work):
     foot["prescribed"] = [{"name": "footing", "region": {"rectangle": [0.04, 0.1, 0.12, 0.116]},
                            "velocity": [0.0, -0.5], "release_time": 0.006}]
     cases["footing_release"] = foot
+    # A rigid contact footing (issue 21) on the column top, load-driven and free to slide
+    # (its position, velocity and tangential springs are in the checkpoint).
+    rig = json.loads(json.dumps(col))
+    rig["rigid"] = [{"name": "footing", "region": {"rectangle": [0.04, 0.1, 0.12, 0.116]},
+                     "load": {"mass": 0.5, "force": 20.0, "rate": 2000.0, "horizontal": "free"},
+                     "contact": {"friction": 0.4}}]
+    cases["footing_contact"] = rig
     grav = load_json_with_comments(os.path.join(src, "data/problems/gravity_column.json"))
     grav["dx"] = 0.04
     grav["walls"] = [
