@@ -110,6 +110,7 @@ void Simulation::forces_and_kick(double dt) {
   // Without artificial viscosity an acceleration reads no velocity, so each particle is
   // kicked as soon as its acceleration is known.
   const time_step::TimeStep::Kick k = ts_.kick(steps_, dt_prev_, dt, time_);
+  if (contact_.active()) contact_.compute(d_);  // at x^n with v^{n-1/2}, as the damping
   if (forces_.reads_velocity()) {
     forces_.compute(d_, ops_.table(), ms_, parallel_);
 #pragma omp parallel for if (parallel_) schedule(static)

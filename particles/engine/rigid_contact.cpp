@@ -36,6 +36,8 @@ RigidContact::RigidContact(const std::vector<problem::RigidBody>& bodies,
   if (bodies_.empty()) return;
   xi_.assign(bodies_.size() * static_cast<std::size_t>(n_free_), Vec2::Zero());
   touch_.assign(xi_.size(), 0);
+  f_.assign(xi_.size(), Vec2::Zero());
+  R_.assign(bodies_.size(), Vec2::Zero());
   double modulus = 0.0;
   m_min_ = std::numeric_limits<double>::infinity();
   for (int a = 0; a < n_free_; ++a) {
@@ -75,7 +77,7 @@ RigidContact::Force RigidContact::force_on(const engine::ParticleData& d, int b,
   const double fn = std::max(k * delta - c_n * v_rel.dot(n), 0.0);
   const Vec2 t(-n(1), n(0));
   double xi_t = xi_[static_cast<std::size_t>(b) * n_free_ + a].dot(t);
-  double ft = -k * xi_t;
+  double ft = -k * xi_t - c_n * v_rel.dot(t);
   if (rb.friction == 0.0) {
     ft = xi_t = 0.0;
   } else if (std::abs(ft) > rb.friction * fn) {
@@ -103,23 +105,32 @@ Reaction RigidContact::evaluate(const engine::ParticleData& d, int b) const {
   return r;
 }
 
-void RigidContact::kick(engine::ParticleData& d, double kick, double t) {
+void RigidContact::compute(const engine::ParticleData& d) {
   // Serial, in particle order: the sums are the same for any thread count.
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    const int bi = static_cast<int>(b);
-    Vec2 R = Vec2::Zero();
+    R_[b].setZero();
     for (int a = 0; a < n_free_; ++a) {
       const std::size_t i = b * n_free_ + a;
-      const Force f = force_on(d, bi, a);
+      const Force f = force_on(d, static_cast<int>(b), a);
       touch_[i] = f.touch;
+      f_[i] = f.f;
       if (!f.touch) {
         xi_[i].setZero();
         continue;
       }
       xi_[i] = f.xi_t * f.t;
-      d.vx[a] += kick * f.f(0) / d.m[a];
-      d.vy[a] += kick * f.f(1) / d.m[a];
-      R -= f.f;
+      R_[b] -= f.f;
+    }
+  }
+}
+
+void RigidContact::kick(engine::ParticleData& d, double kick, double t) {
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    for (int a = 0; a < n_free_; ++a) {
+      const std::size_t i = b * n_free_ + a;
+      if (!touch_[i]) continue;
+      d.vx[a] += kick * f_[i](0) / d.m[a];
+      d.vy[a] += kick * f_[i](1) / d.m[a];
     }
     const problem::RigidBody& rb = bodies_[b];
     RigidState& s = state_[b];
@@ -128,7 +139,7 @@ void RigidContact::kick(engine::ParticleData& d, double kick, double t) {
       continue;
     }
     const Vec2 load(0.0, -rb.applied(t));
-    s.V += kick * ((R + load) / rb.mass + gravity_ - rb.damping * s.V);
+    s.V += kick * ((R_[b] + load) / rb.mass + gravity_ - rb.damping * s.V);
     if (rb.fixed_x) s.V(0) = 0.0;
   }
 }

@@ -58,8 +58,10 @@ class RigidContact {
   const RigidState& state(int b) const { return state_[b]; }
   double normal_stiffness() const { return k_n_; }
 
-  /// The contact forces at the current state; the kick of the body particles (by `kick` times
-  /// f/m) and of the bodies (load drive; the applied load at time t).
+  /// The contact forces at the current state (x^n, v^{n-1/2}: before the particles' kick).
+  void compute(const engine::ParticleData& d);
+  /// The kick by the forces of compute(): the body particles by `kick` times f/m, the bodies
+  /// (load drive; the applied load at time t).
   void kick(engine::ParticleData& d, double kick, double t);
   /// X += dt V, the tangential springs, the inside-guard.
   void drift(engine::ParticleData& d, double dt);
@@ -88,7 +90,9 @@ class RigidContact {
   std::vector<problem::RigidBody> bodies_;
   std::vector<RigidState> state_;
   std::vector<Vec2> xi_;     ///< tangential springs, [b * n_free + a]
-  std::vector<char> touch_;  ///< in contact at the last kick, [b * n_free + a]
+  std::vector<char> touch_;  ///< in contact at the last compute, [b * n_free + a]
+  std::vector<Vec2> f_;      ///< the forces of the last compute, [b * n_free + a]
+  std::vector<Vec2> R_;      ///< per body: the reaction of the last compute
   int n_free_ = 0;
   double r_ = 0.0, k_n_ = 0.0, m_min_ = 0.0, dx_ = 0.0;
   Vec2 gravity_ = Vec2::Zero();
