@@ -74,7 +74,7 @@ Json body_parameters(const RunSpec& run) {
 }
 
 /// The rectangle [x0, y0, x1, y1] of a named region in input[list] (bodies / walls /
-/// prescribed); empty when absent or not a rectangle.
+/// prescribed / rigid); empty when absent or not a rectangle.
 std::vector<double> rectangle_of(const Json& input, const char* list, const std::string& name) {
   if (!input.contains(list)) return {};
   for (const auto& e : input[list]) {
@@ -123,14 +123,20 @@ void add(BenchmarkRow& r, const std::string& key, const std::string& label, doub
 void strip_footing(const BenchmarkSpec& b, const RunView& v, BenchmarkRow& row, Json& series) {
   const Json& p = b.params;
   const std::string group = p["group"].get<std::string>();
-  const auto rect = rectangle_of(v.run->input, "prescribed", group);
+  // The footing: a prescribed group, or a velocity-driven rigid body (issue 21).
+  const char* key = "prescribed";
+  auto rect = rectangle_of(v.run->input, key, group);
   if (rect.size() != 4) {
-    row.note = "no prescribed rectangle named " + group;
+    key = "rigid";
+    rect = rectangle_of(v.run->input, key, group);
+  }
+  if (rect.size() != 4) {
+    row.note = "no prescribed or rigid rectangle named " + group;
     return;
   }
   const double B = rect[2] - rect[0];
   double speed = kNan;
-  for (const auto& e : v.run->input["prescribed"])
+  for (const auto& e : v.run->input[key])
     if (e.value("name", "") == group && e.contains("velocity") && e["velocity"].is_array())
       speed = std::fabs(e["velocity"][1].get<double>());
   double su = p.contains("s_u") ? p["s_u"].get<double>() : number_at(body_parameters(*v.run), "c");
