@@ -133,16 +133,17 @@ TEST_CASE("contact footing B/dx = 8 pushed to 0.2B: the corner particle stays no
 
 TEST_CASE("a particle thrown at the floor at any speed stays above it", "[particles][walls]") {
   for (double speed : {50.0, 5000.0}) {
-    geo::Json j = geo::parse_json_text(R"({
-      "schema_version": 1, "method": "sph", "kernel": "cubic_spline", "h_over_dx": 1.2,
-      "objective_rate": "green_naghdi", "dx": 0.1,
-      "bodies": [ { "name": "stone", "region": { "rectangle": [0.4, 0.3, 0.6, 0.5] },
-        "material": { "model": "linear_elastic", "parameters": { "G": 100.0, "nu": 0.3 } },
-        "density": 1000 } ],
-      "walls": [ { "name": "floor", "region": { "rectangle": [-0.3, -0.3, 1.3, 0.0] },
-                   "contact": "no_slip" } ],
-      "end": { "time": 1.0 } })",
-                                       "stone");
+    // A soft 2 x 2 body above a floor of three dummy layers (the layer's file without the
+    // layer's walls, block and damping).
+    geo::Json j = layer_with_block(0.0, "rough");
+    j.erase("rigid");
+    j.erase("damping");
+    j["gravity"] = {0.0, 0.0};
+    j["bodies"][0]["name"] = "stone";
+    j["bodies"][0]["region"]["rectangle"] = {0.4, 0.3, 0.6, 0.5};
+    j["bodies"][0]["material"]["parameters"]["G"] = 100.0;
+    j["walls"] = geo::parse_json_text(
+        R"([ { "name": "floor", "region": { "rectangle": [-0.3, -0.3, 1.3, 0.0] } } ])", "floor");
     j["bodies"][0]["initial_velocity"] = {0.0, -speed};
     const RunFile run = parse_run_file(j, test_file());
     Simulation sim(run.numerics, run.problem);
