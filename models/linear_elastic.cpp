@@ -59,4 +59,10 @@ double LinearElastic::wave_speed(const State&, double density) const {
 
 Json LinearElastic::resolved_parameters() const { return {{"G", G_}, {"nu", nu_}}; }
 
+double LinearElastic::strain_energy_density(const Mat3& sigma) const {
+  const double p = sigma.trace() / 3.0;
+  const Mat3 s = sigma - p * Mat3::Identity();
+  return s.squaredNorm() / (4.0 * G_) + p * p / (2.0 * K_);
+}
+
 }  // namespace geo::models

@@ -32,6 +32,9 @@ class LinearElastic final : public Model {
 
   double shear_modulus() const { return G_; }
   double bulk_modulus() const { return K_; }
+  /// Strain energy density of the stress sigma [energy/volume]: w = s:s/(4G) + p^2/(2K)
+  /// (s the deviator, p = -tr sigma/3), = 1/(4G) (sigma:sigma - nu/(1+nu) (tr sigma)^2).
+  double strain_energy_density(const Mat3& sigma) const;
 
  private:
   double G_, nu_, K_;

@@ -68,7 +68,7 @@ options (defaults = the paper's formulation):
 
 A run file with "bodies" is a boundary-value problem (docs/interface.md, "Boundary-value
 run file"): dx, gravity, bodies [{name, region {rectangle | polygon}, material, density,
-initial_stress, initial_velocity}], walls [{name, region, contact, density}], prescribed
+initial_stress, initial_velocity, clamp}], walls [{name, region, contact, density}], prescribed
 [{name, region, velocity, contact, density, release_time}], damping {type
 mass_proportional: alpha | local: coefficient (Cundall), until},
 end {time, rest {max_speed, ke_ratio, after}}, output {every_time, snapshots, probes,

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "common/output.hpp"
+#include "models/linear_elastic.hpp"
+#include "particles/engine/measures.hpp"
 #include "particles/free_surface.hpp"
 
 namespace geo::particles {
@@ -47,6 +49,11 @@ ProblemObserver::ProblemObserver(const RunFile& run, const Simulation& sim)
       n_total_(static_cast<int>(run.problem.particles.size())) {
   const problem::Problem& pb = run.problem;
   for (const auto& g : pb.groups) group_names_.push_back(g.name);
+  for (const auto& b : pb.bodies) elastic_models_.push_back(b.material.model.get());
+  if (!std::all_of(elastic_models_.begin(), elastic_models_.end(), [](const models::Model* m) {
+        return dynamic_cast<const models::LinearElastic*>(m) != nullptr;
+      }))
+    elastic_models_.clear();
   for (const auto& p : pb.probes) {
     const int a = problem::nearest_body_particle(sim.X(), sim.Y(), sim.n_free(), p.point);
     probes_.push_back(a);
@@ -73,6 +80,7 @@ std::vector<std::string> ProblemObserver::columns() const {
   }
   for (const char* c : {"step", "dt", "cond_K_max", "n_fallback", "neighbors_min", "neighbors_max"})
     h.push_back(c);
+  if (!elastic_models_.empty()) h.push_back("strain_energy");
   return h;
 }
 
@@ -95,6 +103,8 @@ std::vector<double> ProblemObserver::row(const Simulation& sim) const {
              {static_cast<double>(sim.steps()), sim.steps() ? sim.last_dt() : 0.0, d.cond_max,
               static_cast<double>(d.n_fallback), static_cast<double>(d.neighbors_min),
               static_cast<double>(d.neighbors_max)});
+  if (!elastic_models_.empty())
+    row.push_back(measures::strain_energy(sim.particle_data(), elastic_models_));
   return row;
 }
 
@@ -115,6 +125,10 @@ void ProblemObserver::meta(const Simulation& sim, const RunStats& stats, Json& m
       "<group>_fx, <group>_fy: force the body particles exert on the group (minus the sum "
       "over body particles of m_a times the part of a_a from the group's particles)";
   conv["potential_energy"] = "sum over body particles of -m g . x (zero at the origin)";
+  if (!elastic_models_.empty())
+    conv["strain_energy"] =
+        "linear elastic bodies: sum over body particles of V_a w(sig_a), V_a = m_a/rho_a, "
+        "w = s:s/(4G) + p^2/(2K) [J/m]; kinetic_energy + strain_energy is the total energy";
   conv["probes"] = "nearest body particle to the point in the reference configuration";
   m["probes"] = probe_meta_;
   Json& particles = m["particles"];

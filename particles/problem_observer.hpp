@@ -29,6 +29,9 @@ class ProblemObserver : public Observer {
   Json probe_meta_ = Json::object();
   int n_wall_ = 0, n_prescribed_ = 0, n_total_ = 0;
   double body_mass_ = 0.0;
+  /// The bodies' models when every one is linear elastic (history column strain_energy),
+  /// else empty (no column).
+  std::vector<const models::Model*> elastic_models_;
 };
 
 }  // namespace geo::particles

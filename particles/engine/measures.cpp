@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "models/linear_elastic.hpp"
 #include "particles/engine/affine_field.hpp"
 
 namespace geo::particles::measures {
@@ -101,6 +102,17 @@ Probe probe(const engine::ParticleData& d, const std::vector<int>& particles,
   pr.density *= inv;
   for (double& v : pr.outputs) v *= inv;
   return pr;
+}
+
+double strain_energy(const engine::ParticleData& d,
+                     const std::vector<const models::Model*>& body_models) {
+  double w = 0.0;
+  for (int a = 0; a < d.n_free; ++a) {
+    const auto* m = dynamic_cast<const models::LinearElastic*>(body_models.at(d.body[a]));
+    if (!m) return std::numeric_limits<double>::quiet_NaN();
+    w += d.m[a] / d.rho[a] * m->strain_energy_density(d.state[a].stress);
+  }
+  return w;
 }
 
 double potential_energy(const engine::ParticleData& d, const Vec2& gravity) {

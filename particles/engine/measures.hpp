@@ -54,6 +54,13 @@ Diagnostics diagnostics(const engine::ParticleData& d, const operators::Operator
 std::vector<int> probe_particles(const engine::ParticleData& d, double dx);
 Probe probe(const engine::ParticleData& d, const std::vector<int>& particles,
             const models::Model& model);
+/// Stored elastic energy of the body particles [energy/thickness, J/m]: sum_a V_a w(sigma_a),
+/// V_a = m_a/rho_a, w = models::LinearElastic::strain_energy_density (the hypoelastic model's
+/// energy at small strain; with the adjoint force the semi-discrete kinetic + this energy is
+/// conserved, docs/particles.md §3.5). body_models[k]: body k's model; NaN when a body
+/// particle's model is not linear elastic.
+double strain_energy(const engine::ParticleData& d,
+                     const std::vector<const models::Model*>& body_models);
 /// Sum over body particles of -m g . x.
 double potential_energy(const engine::ParticleData& d, const Vec2& gravity);
 double max_body_speed(const engine::ParticleData& d);

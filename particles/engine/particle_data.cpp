@@ -37,6 +37,7 @@ ParticleData make_particle_data(const problem::Problem& pb, BoundaryState bounda
     const int g = d.group[p];
     d.sticks[p] = p < d.n_free || (g >= 0 && pb.groups[g].contact == problem::Contact::no_slip);
   }
+  if (std::any_of(P.held.begin(), P.held.end(), [](char h) { return h != 0; })) d.held = P.held;
   const std::size_t n = d.n_total;
   d.X = P.X;
   d.Y = P.Y;

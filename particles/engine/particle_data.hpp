@@ -27,6 +27,9 @@ struct ParticleData {
   /// 1: the particle moves with the body where they touch (body particles, and the particles
   /// of no-slip groups), so x_ab is the body's deformation: tlsph's F and hourglass partners.
   std::vector<char> sticks;
+  /// 1: a body particle held at zero velocity (problem::Particles::held, bodies[].clamp); empty
+  /// when the problem holds none.
+  std::vector<char> held;
   std::vector<double> m;              ///< mass per unit thickness
   std::vector<double> rho0;           ///< initial density
   std::vector<double> X, Y;           ///< reference positions

@@ -60,7 +60,12 @@ class TimeStep {
     double kick, damp, local;
   };
   Kick kick(long steps, double dt_prev, double dt, double time) const;
+  /// A held body particle (ParticleData::held) keeps v = 0.
   static void apply(engine::ParticleData& d, int a, const Kick& k) {
+    if (!d.held.empty() && d.held[a]) {
+      d.vx[a] = d.vy[a] = 0.0;
+      return;
+    }
     damped_kick(d.vx[a], d.ax[a], k.kick, k.damp, k.local);
     damped_kick(d.vy[a], d.ay[a], k.kick, k.damp, k.local);
   }

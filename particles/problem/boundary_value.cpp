@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "common/error.hpp"
 #include "common/output.hpp"
@@ -184,7 +185,16 @@ void read_boundary_value(ObjectReader& r, RunFile& run) {
       b.choice("initial_stress", {"zero"}, "zero");
     }
     const InitialVelocity iv = read_initial_velocity(b, "initial_velocity");
+    std::optional<Region> clamp;  // bodies[].clamp: the body particles held at v = 0
+    std::string clamp_path;
+    if (b.has("clamp")) {
+      ObjectReader cl = b.object("clamp");
+      clamp = read_region(cl, "region", dx);
+      clamp_path = cl.child_path("region");
+      cl.finish();
+    }
     auto [g, pts] = fill(b, "body '" + body.name + "'");
+    std::size_t n_held = 0;
     const double area = g.area();
     // Rectangles: m = rho dx^2 (n dx^2 = area exactly); polygons: m = rho A / n, so that
     // the body's mass is rho times its exact area (particle volume A / n).
@@ -217,10 +227,15 @@ void read_boundary_value(ObjectReader& r, RunFile& run) {
         s = local_initial_state(body.material, sig, file, geostatic_path, lp.x);
       }
       P.initial.push_back(s);
-      const Vec2 v = iv.at(lp.x);
+      const bool held = clamp && clamp->contains(lp.x, 1e-9 * dx);
+      n_held += held;
+      P.held.push_back(held);
+      const Vec2 v = held ? Vec2(Vec2::Zero()) : iv.at(lp.x);
       P.vx0.push_back(v(0));
       P.vy0.push_back(v(1));
     }
+    if (clamp && n_held == 0)
+      throw InputError(file, clamp_path, "holds no particle of " + body.label);
     b.finish();
     pb->bodies.push_back(std::move(body));
   }

@@ -68,6 +68,9 @@ struct Particles {
   std::vector<models::State> initial;
   /// Initial velocity (bodies[].initial_velocity); empty: zero for body particles.
   std::vector<double> vx0, vy0;
+  /// Body particles held at zero velocity (bodies[].clamp: a clamp made of the body's own
+  /// particles, so every pair with it is a body pair); empty: none.
+  std::vector<char> held;
   std::size_t size() const { return X.size(); }
 };
 
