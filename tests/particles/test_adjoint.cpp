@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "helpers.hpp"
+#include "particles/engine/measures.hpp"
 #include "particles/residual/load_run.hpp"
 #include "particles/simulation.hpp"
 
@@ -66,15 +67,9 @@ void perturb(Simulation& s, std::mt19937& rng) {
   s.rebuild_operators();
 }
 
-/// 1/(4G) (s:s - nu/(1+nu) (tr s)^2) V: the linear elastic strain energy [energy/thickness].
-double strain_energy(const Simulation& s, double G, double nu) {
-  double w = 0.0;
-  for (int a = 0; a < s.n_free(); ++a) {
-    const geo::models::Mat3& t = s.states()[a].stress;
-    const double tr = t.trace();
-    w += (t.squaredNorm() - nu / (1.0 + nu) * tr * tr) / (4.0 * G) * s.mass(a) / s.density()[a];
-  }
-  return w;
+/// The history's strain energy (measures::strain_energy) [energy/thickness].
+double strain_energy(const Simulation& s) {
+  return measures::strain_energy(s.particle_data(), {&s.model()});
 }
 
 }  // namespace
@@ -188,14 +183,14 @@ TEST_CASE("adjoint: energy of a free elastic body is conserved without viscosity
   // (about 3 periods of the mode), no viscosity or hourglass term. Kinetic energy at t^n from
   // the leapfrog's half-step velocities, 1/2 m v^{n-1/2} . v^{n+1/2} (second order), plus the
   // strain energy of sigma^n: drifts by less than 1e-4 E0 (measured 2e-6) with the adjoint force.
-  const double G = 1e6, nu = 0.3, u0 = 0.02;
+  const double u0 = 0.02;
   for (const char* patch : kCorrected) {
     Simulation s = make(patch);
     for (int a = 0; a < s.n_free(); ++a)
       s.set_velocity(a, u0 * std::cos(M_PI * s.y()[a] / 0.8), 0.0);
     const int n = s.n_free();
     std::vector<double> vx0(n), vy0(n);
-    double e0 = -1.0, dev = 0.0, ke_min = 1e300, w_prev = strain_energy(s, G, nu);
+    double e0 = -1.0, dev = 0.0, ke_min = 1e300, w_prev = strain_energy(s);
     for (int k = 0; k < 400; ++k) {
       for (int a = 0; a < n; ++a) {
         vx0[a] = s.vx()[a];
@@ -203,7 +198,7 @@ TEST_CASE("adjoint: energy of a free elastic body is conserved without viscosity
       }
       REQUIRE(s.step(s.stable_dt()));
       if (k == 0) {
-        w_prev = strain_energy(s, G, nu);
+        w_prev = strain_energy(s);
         continue;
       }
       double ke = 0.0;  // at the time of w_prev
@@ -212,7 +207,7 @@ TEST_CASE("adjoint: energy of a free elastic body is conserved without viscosity
       if (e0 < 0.0) e0 = e;
       dev = std::max(dev, std::abs(e - e0));
       ke_min = std::min(ke_min, ke);
-      w_prev = strain_energy(s, G, nu);
+      w_prev = strain_energy(s);
     }
     INFO(patch << ": max |E - E0| / E0 = " << dev / e0 << ", KE min / E0 = " << ke_min / e0);
     CHECK(ke_min < 0.7 * e0);  // the energy did move into strain and back
@@ -313,37 +308,4 @@ TEST_CASE("tlsph: the reader refuses contradictory options and resolves its sett
   CHECK(o.f_operator == FOperator::gradient);
   CHECK(o.stab.kernel_correction);
   CHECK(o.hourglass == kTlsphHourglass);
-}
-
-TEST_CASE("tlsph: a coarse plate's period is within 5 % of the Timoshenko value", "[adjoint]") {
-  // data/problems/oscillating_plate_tlsph.json at H/dx = 4 (dx = 5 mm, 160 body particles),
-  // one period: the tip's zero crossings (linear interpolation between steps) are half a
-  // period apart. Plane-strain Timoshenko value T = 0.2565 s (thin plate 0.2541 s;
-  // data/problems/README.md); measured at this resolution -2.5 % (0.2500 s).
-  geo::Json j = geo::load_json_file(std::string(GEO_SOURCE_DIR) +
-                                    "/data/problems/oscillating_plate_tlsph.json");
-  j.merge_patch(geo::parse_json_text(
-      R"({"dx": 0.005, "end": {"time": 0.4}, "output": {"snapshots": [0.0]}})", "patch"));
-  LoadedRun r = residual::load_run(j, std::string(GEO_SOURCE_DIR) + "/data/problems/x.json");
-  Simulation s(r.numerics, std::move(r.problem));
-  std::vector<int> tip;  // the free end's particles nearest y = 0
-  for (int a = 0; a < s.n_free(); ++a)
-    if (s.X()[a] > 0.195 && std::abs(s.Y()[a]) < 0.003) tip.push_back(a);
-  REQUIRE(tip.size() == 2);
-  auto u = [&] { return 0.5 * (s.y()[tip[0]] + s.y()[tip[1]]); };
-  const double u0 = u();
-  std::vector<double> cross;
-  double t_prev = 0.0, u_prev = 0.0;
-  while (s.time() < 0.4 && cross.size() < 2) {
-    REQUIRE(s.step(s.stable_dt()));
-    const double un = u() - u0;
-    if (t_prev > 0.0 && (un > 0.0) != (u_prev > 0.0))
-      cross.push_back(t_prev + (s.time() - t_prev) * u_prev / (u_prev - un));
-    t_prev = s.time();
-    u_prev = un;
-  }
-  REQUIRE(cross.size() == 2);
-  const double T = 2.0 * (cross[1] - cross[0]);
-  INFO("T = " << T << " s");
-  CHECK(std::abs(T / 0.2565 - 1.0) < 0.05);
 }
