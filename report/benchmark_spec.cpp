@@ -50,6 +50,11 @@ Json read_params(ObjectReader& r, const std::string& kind, const std::string& fi
     p["thickness"] = positive(r, "thickness", 1.0);
     p["aim_period"] = positive(r, "aim_period", 0.03);
     p["min_periods"] = positive(r, "min_periods", 5.0);
+    // A reference period computed elsewhere (e.g. the Timoshenko beam); default: thin plate.
+    if (r.has("period_reference")) {
+      p["period_reference"] = positive(r, "period_reference", 1.0);
+      p["reference_name"] = r.string("reference_name", "the given period_reference");
+    }
   } else if (kind == "column_collapse" || kind == "column_runout") {
     if (kind == "column_collapse") {
       if (!r.has("experiment")) r.fail_missing("experiment");

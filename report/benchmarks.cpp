@@ -260,7 +260,8 @@ void oscillating_plate(const BenchmarkSpec& b, const RunView& v, BenchmarkRow& r
   // problems.md §2 (thin-plate theory): omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), k L = 1.875
   const double k = 1.875 / L;
   const double omega = std::sqrt(E * H * H * std::pow(k, 4) / (12.0 * rho * (1.0 - nu * nu)));
-  const double T_theory = 2.0 * std::numbers::pi / omega;
+  const double T_theory = p.contains("period_reference") ? p["period_reference"].get<double>()
+                                                         : 2.0 * std::numbers::pi / omega;
   std::string note;
   const Table h = read_table(v.outcome->output_dir, "history.csv", note);
   const std::string col = p["probe"].get<std::string>() + "_y";
@@ -537,7 +538,10 @@ std::vector<BenchmarkResult> analyse_benchmarks(const ReportSpec& spec,
     else if (b.kind == "gravity_column")
       res.reference = "closed form at rest (problems.md §1)";
     else if (b.kind == "oscillating_plate")
-      res.reference = "thin-plate theory (problems.md §2)";
+      res.reference = b.params.contains("period_reference")
+                          ? b.params["reference_name"].get<std::string>() + ": T = " +
+                                num(b.params["period_reference"].get<double>(), 5) + " s"
+                          : "thin-plate theory (problems.md §2)";
     else if (b.kind == "column_runout")
       res.reference = "none (problems.md §5)";
     for (const auto& ser : b.series) {
