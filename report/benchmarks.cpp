@@ -539,8 +539,8 @@ std::vector<BenchmarkResult> analyse_benchmarks(const ReportSpec& spec,
       res.reference = "closed form at rest (problems.md §1)";
     else if (b.kind == "oscillating_plate")
       res.reference = b.params.contains("period_reference")
-                          ? b.params["reference_name"].get<std::string>() + ": T = " +
-                                num(b.params["period_reference"].get<double>(), 5) + " s"
+                          ? b.params["reference_name"].get<std::string>() +
+                                ": T = " + num(b.params["period_reference"].get<double>(), 5) + " s"
                           : "thin-plate theory (problems.md §2)";
     else if (b.kind == "column_runout")
       res.reference = "none (problems.md §5)";
