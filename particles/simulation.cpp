@@ -170,7 +170,8 @@ void Simulation::velocity_gradient_and_drift(double dt, double t1) {
   }
   // Non-body particles move on straight lines; free-surface ghosts with their velocity.
   walls::Walls::move_prescribed(pb_.groups, d_, t1);
-  if (guard_.active()) guard_.apply(d_, dt, xsph ? xsph_dv_ : std::vector<double>{});
+  // xsph_dv_ is empty unless XSPH is on (a fixed option): passed as it is, not copied.
+  if (guard_.active()) guard_.apply(d_, dt, xsph_dv_);
   if (contact_.active()) contact_.drift(d_, dt);
   if (cfg_.options.free_surface == FreeSurface::ghost)
     walls::Walls::drift_ghosts(pb_.groups, d_, dt);

@@ -415,7 +415,7 @@ void aim_below(BenchmarkResult& r, const std::string& method, const std::string&
   r.aims.push_back(a);
 }
 
-/// True when `method` has a row with a value of `key` in this benchmark.
+/// True when the benchmark has a row (run) of `method`.
 bool has_method(const BenchmarkResult& r, const std::string& method) {
   for (const auto& row : r.rows)
     if (row.method == method) return true;
