@@ -5,6 +5,7 @@ add_library(geo_particles STATIC
   problem/initial_velocity.cpp problem/free_surface_ghosts.cpp problem/rigid_body.cpp
   input_checks.cpp numerics_reader.cpp run_file.cpp
   shear_observer.cpp problem_observer.cpp rigid_history.cpp snapshot.cpp run_output.cpp driver.cpp advance.cpp
+  thread_tuner.cpp
   checkpoint.cpp simulation_checkpoint.cpp run_checkpoint.cpp
   engine/particle_data.cpp engine/neighbour_table.cpp engine/weights.cpp engine/operators.cpp
   engine/kinematics.cpp engine/momentum_stress.cpp engine/pair_forces.cpp engine/viscosity_row.cpp engine/sum_form_row.cpp engine/walls.cpp engine/reference_reset.cpp engine/wall_guard.cpp engine/rigid_contact.cpp

@@ -13,6 +13,7 @@
 #include "particles/run_checkpoint.hpp"
 #include "particles/run_output.hpp"
 #include "particles/simulation.hpp"
+#include "particles/thread_tuner.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -50,6 +51,22 @@ RunSummary run_particles(const RunFile& run, const std::string& out_dir, bool qu
   const int threads = 1;
 #endif
   Simulation sim(cfg, run.problem);
+  // "auto": 1 or all threads, whichever steps faster on the machine as it is (only where the
+  // loops run in parallel at all).
+  ThreadTuner tuner(cfg.options.threads < 0 && sim.parallel() ? threads : 1);
+  auto last_step = Clock::now();
+  const auto tune = [&] {
+    if (!tuner.active()) return;
+    const auto now = Clock::now();
+    tuner.record(std::chrono::duration<double>(now - last_step).count());
+    last_step = now;
+#ifdef _OPENMP
+    omp_set_num_threads(tuner.threads());
+#endif
+  };
+#ifdef _OPENMP
+  if (tuner.active()) omp_set_num_threads(tuner.threads());
+#endif
   const problem::Progress& progress = sim.problem().progress;
   const std::unique_ptr<Observer> observer = run.observer(run, sim);
   RunOutput out(run, *observer, out_dir, threads, t_start);
@@ -112,6 +129,9 @@ RunSummary run_particles(const RunFile& run, const std::string& out_dir, bool qu
         sim, s_target / progress.scale, cfg.max_steps,
         [&] { return progress.name + " = " + format_double(progress.at(sim.time())); }, reason,
         [&] {
+          tune();
+          stats.threads = {tuner.active(), threads, tuner.steps_on_max(), tuner.steps_on_one(),
+                           tuner.probes()};
           stats.dt_min = std::min(stats.dt_min, sim.last_dt());
           stats.dt_max = std::max(stats.dt_max, sim.last_dt());
           if (cfg.method != Method::ssph) return;

@@ -61,7 +61,8 @@ options (defaults = the paper's formulation; all of them: particles/README.md, "
   ke_limit         100: breakdown when the kinetic energy of the velocity fluctuation
                    exceeds ke_limit x the homogeneous kinetic energy (+ ke_floor)
   ke_floor         0
-  threads          0 (OpenMP default)
+  threads          "auto" (1 or all threads, whichever steps faster, re-timed every
+                   5 s) | 0 (OpenMP default) | N
   kernel_correction false (SPH: Bonet & Lok corrected gradient)
   artificial_stress {epsilon, n} (Gray, Monaghan & Swift 2001; sum form; off)
   xsph             0 (Monaghan 1989 XSPH epsilon, e.g. 0.5; body particles only)

@@ -146,7 +146,9 @@ struct Options {
   double av_beta = 0.0;     ///< quadratic term
   double ke_limit = 100.0;  ///< runaway: fluctuation KE > ke_limit * homogeneous KE
   double ke_floor = 0.0;    ///< absolute floor of the runaway limit [energy/thickness]
-  int threads = 0;          ///< OpenMP threads (0: library default)
+  /// OpenMP threads: kThreadsAuto (-1, "auto", the default: the driver's ThreadTuner picks 1
+  /// or all while the run runs), 0 (the library default, fixed), N (fixed).
+  int threads = -1;
   /// Zero-stress floor [stress], 0: off. A body particle whose material update fails gets the
   /// isotropic stress -stress_floor I (internal variables kept), as Drucker-Prager's apex
   /// correction returns a tensile stress to the apex: for pressure-dependent models (SYS

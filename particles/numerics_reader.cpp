@@ -169,7 +169,13 @@ void read_options(ObjectReader& o, Numerics& c, Json& out) {
   op.ke_limit = positive(o, "ke_limit", op.ke_limit);
   op.ke_floor = o.number("ke_floor", op.ke_floor);
   if (op.ke_floor < 0.0) o.fail("ke_floor", "must be >= 0");
-  op.threads = static_cast<int>(o.integer_in("threads", 0, 1024, 0));
+  if (o.has("threads") && o.value("threads").is_string()) {
+    if (o.string("threads") != "auto")
+      o.fail("threads", "must be \"auto\" or an integer in [0, 1024] (0: the OpenMP default)");
+    op.threads = -1;
+  } else {
+    op.threads = static_cast<int>(o.integer_in("threads", 0, 1024, -1));
+  }
   op.stress_floor = o.number("stress_floor", 0.0);
   if (!(op.stress_floor >= 0.0) || !std::isfinite(op.stress_floor))
     o.fail("stress_floor", "must be >= 0 [stress]");
@@ -215,7 +221,7 @@ void read_options(ObjectReader& o, Numerics& c, Json& out) {
          {"artificial_viscosity", {{"alpha", op.av_alpha}, {"beta", op.av_beta}}},
          {"ke_limit", op.ke_limit},
          {"ke_floor", op.ke_floor},
-         {"threads", op.threads}};
+         {"threads", op.threads < 0 ? Json("auto") : Json(op.threads)}};
   if (op.stab.kernel_correction || op.stab.as_epsilon > 0.0 || op.stab.xsph_epsilon > 0.0)
     out.update(stab_out);
   if (op.hourglass > 0.0)

@@ -28,6 +28,14 @@ struct SnapshotFields {
   bool cond = false;           ///< cond_K (SSPH)
 };
 
+/// How a run with `threads: "auto"` used its threads (thread_tuner.hpp).
+struct ThreadUse {
+  bool tuned = false;                 ///< the tuner chose (auto and loops in parallel)
+  int max = 1;                        ///< the threads it chose from: 1 or max
+  long steps_max = 0, steps_one = 0;  ///< steps run on max threads / on one
+  int probes = 0;
+};
+
 /// What the driver measured over the run (meta.json).
 struct RunStats {
   Diagnostics initial;  ///< at the start
@@ -36,6 +44,7 @@ struct RunStats {
   long fallback_steps = 0;  ///< SSPH: particle-steps solved by a fallback
   std::string status;       ///< "running", "completed", "breakdown", "interrupted"
   std::string ended_by;     ///< "time" or "rest"
+  ThreadUse threads;
 };
 
 class Observer {

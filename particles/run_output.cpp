@@ -110,6 +110,11 @@ void RunOutput::write_meta(const Simulation& sim, const RunStats& stats,
   m["particle_steps_per_s"] =
       wall > 0 ? sim.n_free() * static_cast<double>(sim.steps()) / wall : 0.0;
   m["threads"] = threads_;
+  if (stats.threads.tuned)
+    m["threads_auto"] = {{"max", stats.threads.max},
+                         {"steps_on_max", stats.threads.steps_max},
+                         {"steps_on_one", stats.threads.steps_one},
+                         {"probes", stats.threads.probes}};
   m["parallel_loops"] = sim.parallel();
   m["warnings"] = run_.warnings;
   m["outputs"] = {

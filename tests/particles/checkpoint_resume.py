@@ -27,7 +27,7 @@ import sys
 import tempfile
 import time
 
-WALL_KEYS = ("wall_time_s", "particle_steps_per_s")
+WALL_KEYS = ("wall_time_s", "particle_steps_per_s", "threads_auto")
 FAILURES = []
 
 

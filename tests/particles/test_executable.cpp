@@ -56,7 +56,8 @@ TEST_CASE("bad input gives exit code 1 and a message naming the file and JSON pa
       {R"({"material": {"model": "no_such_model"}})", "/material/model"},
       {R"({"options": {"divergense": "difference"}})", "/options/divergense"},
       {R"({"loading": {"gamma": -1.0}})", "/loading/gamma"},
-      {R"({"output": {"snapshots": [0.5]}})", "/output/snapshots/0"}};
+      {R"({"output": {"snapshots": [0.5]}})", "/output/snapshots/0"},
+      {R"({"options": {"threads": "many"}})", "/options/threads"}};
   int k = 0;
   for (const Case& c : cases) {
     const std::string run = write_run(dir, "bad" + std::to_string(k++), c.patch);
