@@ -55,6 +55,12 @@ enum class FFormula { corrected, as_printed };
 /// rule on dF/dt = L F), for flows in which particles change neighbours and F from
 /// reference-position differences loses meaning (current configuration only).
 enum class FOperator { eq11, gradient, incremental };
+/// The partners over which a body particle's F (eq11 or gradient) and its hourglass pair
+/// errors are summed: all (every table partner: body, dummy, ghost) or sticking (the partners
+/// that move with the body: body particles and no-slip dummies, ParticleData::sticks; a
+/// free-slip or frictional wall's dummies and the ghosts are left out, so that the body's
+/// slip past a wall is not read as its deformation; tlsph: always sticking).
+enum class FPartners { all, sticking };
 /// Free surfaces: none (the operator's own truncated support; the adjoint form imposes the
 /// zero traction weakly at the outer centres) or ghost: ghost particles beyond the surface
 /// whose stress makes the traction zero on the body's surface dx/2 beyond the outer centres
@@ -124,6 +130,7 @@ struct Options {
   KSolver solver = KSolver::ldlt;
   FFormula f_formula = FFormula::corrected;
   FOperator f_operator = FOperator::eq11;
+  FPartners f_partners = FPartners::all;
   FreeSurface free_surface = FreeSurface::none;
   Elasticity elasticity = Elasticity::rate;
   WallVelocityFit wall_velocity_fit = WallVelocityFit::first_order;

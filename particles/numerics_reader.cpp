@@ -128,6 +128,14 @@ void read_options(ObjectReader& o, Numerics& c, Json& out) {
     require_for_tlsph(o, op.ill_conditioned == IllConditioned::none, "ill_conditioned",
                       "no SSPH fallback (ill_conditioned \"none\")");
   }
+  op.f_partners = pick<FPartners>(o, "f_partners", {"all", "sticking"}, tl ? "sticking" : "all");
+  if (tl)
+    require_for_tlsph(o, op.f_partners == FPartners::sticking, "f_partners",
+                      "f_partners \"sticking\" (F over the partners that move with the body)");
+  if (op.f_partners == FPartners::sticking && op.f_operator == FOperator::incremental)
+    o.fail("f_partners",
+           "\"sticking\" applies to deformation_gradient \"eq11\" and \"gradient\" (F from "
+           "partner positions), not to \"incremental\"");
   op.free_surface = pick<FreeSurface>(o, "free_surface", {"none", "ghost"}, "none");
   op.wall_velocity_fit = pick<WallVelocityFit>(
       o, "wall_velocity_fit", {"first_order", "tangential_quadratic"}, "first_order");
@@ -223,6 +231,7 @@ void read_options(ObjectReader& o, Numerics& c, Json& out) {
   if (op.stress_floor > 0.0) out["stress_floor"] = op.stress_floor;
   if (op.elasticity == Elasticity::hencky) out["elasticity"] = "hencky";
   if (op.free_surface == FreeSurface::ghost) out["free_surface"] = "ghost";
+  if (op.f_partners == FPartners::sticking) out["f_partners"] = "sticking";
   if (op.wall_velocity_fit == WallVelocityFit::tangential_quadratic)
     out["wall_velocity_fit"] = "tangential_quadratic";
   if (op.stress_smoothing != StressSmoothingKind::none) {

@@ -15,6 +15,7 @@ Kinematics::Kinematics(const Kernel& kernel, const Options& options, Method meth
       f_formula_(options.f_formula),
       reference_(options.configuration == Configuration::reference),
       mass_weighted_(method != Method::tlsph),
+      sticking_only_(options.f_partners == FPartners::sticking),
       xsph_epsilon_(options.stab.xsph_epsilon) {}
 
 Mat2 Kinematics::velocity_gradient(const engine::ParticleData& d,
@@ -66,22 +67,33 @@ bool Kinematics::deformation_gradient(const engine::ParticleData& d,
   // Reference positions: the operator's (the last reset's with options.reference_update).
   const double* X = d.ref_X().data();
   const double* Y = d.ref_Y().data();
+  // options.f_partners "sticking" (tlsph): a body particle's F from the partners that stick
+  // to the body (body and no-slip particles; the sums are normalised by the same partners, so
+  // F stays exact for an affine motion): the body slides past a free-slip or frictional wall's
+  // dummies, so their x_ab is not the body's deformation, and the ghosts' positions are the
+  // body's extrapolated.
+  const bool sticking_only = sticking_only_ && a < d.n_free;
   if (f_operator_ == FOperator::eq11) {
     MpsDeformation md;
-    md.add_row(a, t.count[a], t.idx.data() + off, t.w.data() + off, X, Y, d.x.data(), d.y.data());
+    if (!sticking_only) {
+      md.add_row(a, t.count[a], t.idx.data() + off, t.w.data() + off, X, Y, d.x.data(), d.y.data());
+    } else {
+      for (int k = 0; k < t.count[a]; ++k) {
+        const int b = t.idx[off + k];
+        if (d.sticks[b])
+          md.add(t.w[off + k], X[b] - X[a], Y[b] - Y[a], d.x[b] - d.x[a], d.y[b] - d.y[a]);
+      }
+    }
     return md.compute(f_formula_, f);
   }
-  // F = [sum x_ab (x) G_ab][sum X_ab (x) G_ab]^-1 (the second factor is I for SSPH). tlsph:
-  // a body particle's F from the partners that stick to the body (body and no-slip
-  // particles; the second factor corrects for the truncated sum): the body slides past a
-  // free-slip or frictional wall's dummies, so their x_ab is not the body's deformation.
+  // F = [sum x_ab (x) G_ab][sum X_ab (x) G_ab]^-1 (the second factor is I for SSPH over every
+  // partner; over the sticking partners it corrects for the truncated sum).
   const double* gx = (reference_ ? t.g0x : t.gx).data();
   const double* gy = (reference_ ? t.g0y : t.gy).data();
   // After a reference reset (options.reference_update) the body partners only: a no-slip
   // wall's dummies are fixed and the body slides past them where the wall's no-slip
   // condition (imposed through the dummies' velocity) is not met, and a bond to a dummy
   // would read that slip as the particle's deformation (docs/particles.md §3.8).
-  const bool sticking_only = !mass_weighted_ && a < d.n_free;
   const bool body_only = sticking_only && d.reference_reset();
   Mat2 A = Mat2::Zero(), B = Mat2::Zero();
   for (int k = 0; k < t.count[a]; ++k) {

@@ -18,7 +18,8 @@ class Kinematics {
   /// G = F^-T G0 (mass_weighted()).
   Mat2 velocity_gradient(const engine::ParticleData& d, const operators::NeighbourTable& t,
                          int a) const;
-  /// F at particle a from its table row (Eq. (11) or the gradient form); false if singular.
+  /// F at particle a from its table row (Eq. (11) or the gradient form; with options.f_partners
+  /// "sticking" over the partners that stick to the body only); false if singular.
   bool deformation_gradient(const engine::ParticleData& d, const operators::NeighbourTable& t,
                             int a, Mat2& F) const;
   /// F for every operator particle except the dummy ones (F = I) into F (kept with
@@ -42,6 +43,7 @@ class Kinematics {
   FFormula f_formula_;
   bool reference_;
   bool mass_weighted_;
+  bool sticking_only_;  ///< options.f_partners "sticking": F over ParticleData::sticks
   double xsph_epsilon_;
 };
 

@@ -14,7 +14,7 @@ PairForces::PairForces(const Kernel& kernel, const Options& options, Method meth
       adjoint_(options.divergence == DivergenceForm::adjoint),
       // Hencky stress: unit weights, the exact gradient of sum_a V0_a W(F_a) (F from G0).
       mass_weighted_(method != Method::tlsph && options.elasticity != Elasticity::hencky),
-      hg_sticking_only_(method == Method::tlsph),
+      hg_sticking_only_(options.f_partners == FPartners::sticking),
       hg_reference_volumes_(options.configuration == Configuration::reference),
       visc_(options.av_alpha, options.av_beta, kernel.h()),
       av_(options.av_alpha > 0.0 || options.av_beta > 0.0),
@@ -181,9 +181,10 @@ void PairForces::artificial_viscosity(const engine::ParticleData& d,
 template <bool kOnly>
 void PairForces::hourglass(const engine::ParticleData& d, const operators::NeighbourTable& t, int a,
                            int only, double& axa, double& aya) const {
-  // Hourglass control: pull x_ab towards the affine prediction (F_a + F_b)/2 X_ab. tlsph:
-  // partners that stick to the body only (ParticleData::sticks): with a free-slip wall's
-  // dummies the term ties the body to the wall (gravity column, data/problems/README.md).
+  // Hourglass control: pull x_ab towards the affine prediction (F_a + F_b)/2 X_ab. With
+  // options.f_partners "sticking" (tlsph) over F's partners, those that stick to the body
+  // (ParticleData::sticks): with a free-slip wall's dummies the term ties the body to the wall
+  // (gravity column, data/problems/README.md).
   // X and F of the operator's reference (the last reset's with options.reference_update).
   // Central form (Ganzenmueller 2015): only the error's part along the pair, (e . n) n with
   // n = x_ab/|x_ab|, so that f_ab is parallel to x_ab and the pair exerts no torque.
