@@ -471,6 +471,9 @@ def bench_column(fig_spec, dpi):
     from mpl_toolkits.axes_grid1.inset_locator import inset_axes  # noqa: E402
 
     runs = [(s, c) for s in fig_spec["series"] for c in s["deposits"]]
+    if not runs:  # every run broke down: no final deposit to draw (the table says so)
+        print("not drawn:", fig_spec["file"], "(no run with a final deposit)", file=sys.stderr)
+        return None
     exp = None
     for s in fig_spec["series"]:
         exp = s.get("experiment") or exp
