@@ -18,6 +18,18 @@ Vec2 StressFit::velocity_at(double x, double y, double xw, double yw) const {
   return v;
 }
 
+Vec2 StressFit::velocity_derivative_at(const Vec2& s, double x, double y, double xw,
+                                       double yw) const {
+  Vec2 dv = velocity_grad_x * s(0) + velocity_grad_y * s(1);
+  if (quadratic) {
+    // d/ds of v_tt T^2 + v_nt N T with N = n . r, T = t . r.
+    const Vec2 r(x - xw, y - yw);
+    const double nr = normal.dot(r), tr = tangent.dot(r), ns = normal.dot(s), ts = tangent.dot(s);
+    dv += velocity_tt * (2.0 * tr * ts) + velocity_nt * (ns * tr + nr * ts);
+  }
+  return dv;
+}
+
 StressFit fit_body_stress(const engine::ParticleData& d, const operators::NeighbourTable& t, int w,
                           double h) {
   StressFit f;

@@ -107,6 +107,9 @@ struct StressFit {
   Stress4 at(double x, double y, double xw, double yw) const;
   /// The fitted velocity at (x, y) (with the quadratic terms where they were fitted).
   Vec2 velocity_at(double x, double y, double xw, double yw) const;
+  /// The fitted velocity's derivative along the unit vector s at (x, y), dv/ds [1/time]
+  /// (exact for the fit: its linear part, plus the quadratic terms' where they were fitted).
+  Vec2 velocity_derivative_at(const Vec2& s, double x, double y, double xw, double yw) const;
 };
 
 /// The fit at dummy w from its table row, at the current positions.

@@ -175,24 +175,30 @@ bool Walls::fitted_stress(const engine::ParticleData& d, const operators::Neighb
 
 bool Walls::fitted_velocity(const std::vector<problem::Group>& groups,
                             const engine::ParticleData& d, const operators::NeighbourTable& t,
-                            int w, double px, double py, bool ghosts_only, Vec2& v) const {
+                            int w, double px, double py, bool ghosts_only, Vec2& v,
+                            const Vec2* along, Vec2* dv_along) const {
   const int n_free = d.n_free;
   if (fit_[w - n_free].ok) {
-    v = fit_[w - n_free].velocity_at(px, py, d.x[w], d.y[w]);
+    const StressFit& f = fit_[w - n_free];
+    v = f.velocity_at(px, py, d.x[w], d.y[w]);
+    if (along) *dv_along = f.velocity_derivative_at(*along, px, py, d.x[w], d.y[w]);
     return true;
   }
   const std::size_t off = t.row(w);
   double sw = 0.0;
-  Vec2 sv = Vec2::Zero();
+  Vec2 sv = Vec2::Zero(), sd = Vec2::Zero();
   for (int k = 0; k < t.count[w]; ++k) {
     const int q = t.idx[off + k];
     if (!d.is_dummy(q) || !fit_[q - n_free].ok) continue;
     if (ghosts_only != is_ghost(groups, d, q)) continue;
+    const StressFit& f = fit_[q - n_free];
     sw += t.w[off + k];
-    sv += t.w[off + k] * fit_[q - n_free].velocity_at(px, py, d.x[q], d.y[q]);
+    sv += t.w[off + k] * f.velocity_at(px, py, d.x[q], d.y[q]);
+    if (along) sd += t.w[off + k] * f.velocity_derivative_at(*along, px, py, d.x[q], d.y[q]);
   }
   if (!(sw > 0.0)) return false;
   v = sv / sw;
+  if (along) *dv_along = sd / sw;
   return true;
 }
 
@@ -246,13 +252,9 @@ void Walls::ghost_velocity(const std::vector<problem::Group>& groups, const engi
   const GhostPlane& g = planes_[w - d.n_free];
   const Vec2 n = current_normal(g, d), tw(-n(1), n(0));
   const double xm = d.x[w] + 2.0 * g.depth * n(0), ym = d.y[w] + 2.0 * g.depth * n(1);
-  Vec2 vm, vp, vn;  // the (affine) fit at x_m and one support length either side along t
-  if (!fitted_velocity(groups, d, t, w, xm, ym, true, vm) ||
-      !fitted_velocity(groups, d, t, w, xm + h_ * tw(0), ym + h_ * tw(1), true, vp) ||
-      !fitted_velocity(groups, d, t, w, xm - h_ * tw(0), ym - h_ * tw(1), true, vn))
-    return;
-  const double dvn_dt = n.dot(vp - vn) / (2.0 * h_);
-  v = vm + 2.0 * g.depth * dvn_dt * tw;
+  Vec2 vm, dv_dt;  // the fit at x_m and its derivative along t there (one pass over the fits)
+  if (!fitted_velocity(groups, d, t, w, xm, ym, true, vm, &tw, &dv_dt)) return;
+  v = vm + 2.0 * g.depth * n.dot(dv_dt) * tw;
 }
 
 void Walls::ghost_stress(const engine::ParticleData& d, const operators::NeighbourTable& t, int w,

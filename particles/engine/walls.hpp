@@ -56,10 +56,12 @@ class Walls {
                      double px, double py, bool at_w, Stress4& s) const;
   /// The body velocity extrapolated to (px, py): dummy w's own velocity fit, else the
   /// neighbouring dummies' fits (only the ghosts' if `ghosts_only`: a ghost's) evaluated there
-  /// (Shepard average); false if neither exists.
+  /// (Shepard average); false if neither exists. With `along` (a unit vector) also the same
+  /// fits' derivative along it at (px, py) into *dv_along [1/time].
   bool fitted_velocity(const std::vector<problem::Group>& groups, const engine::ParticleData& d,
                        const operators::NeighbourTable& t, int w, double px, double py,
-                       bool ghosts_only, Vec2& v) const;
+                       bool ghosts_only, Vec2& v, const Vec2* along = nullptr,
+                       Vec2* dv_along = nullptr) const;
   /// Adami's mirror data of wall dummy w (a group with a face): vm = the body velocity's
   /// first-order fit at the mirror point x_m = x_w + 2 e n, vp = the wall's velocity at the
   /// face point; false (vm, vp unchanged) where the face or the fits are missing.

@@ -9,32 +9,18 @@
 #include <cmath>
 #include <string>
 
-#include "common/error.hpp"
-#include "common/json_input.hpp"
-#include "helpers.hpp"
-#include "particles/residual/load_run.hpp"
-#include "particles/simulation.hpp"
+#include "shipped_problem.hpp"
 
 using namespace geo::particles;
-using geo::Json;
-using geo::parse_json_text;
 
 namespace {
 
-/// A 0.4 x 0.2 m SSPH block (dx 0.05) on a free-slip base, moving at 1 m/s along it.
-Json sliding_block(const std::string& options) {
-  Json j = parse_json_text(R"({
-    "schema_version": 1, "method": "ssph", "kernel": "cubic_spline", "h_over_dx": 1.2,
-    "dx": 0.05, "gravity": [0.0, 0.0],
-    "bodies": [ { "name": "block", "region": { "rectangle": [0.0, 0.0, 0.4, 0.2] },
-                  "material": { "model": "linear_elastic", "parameters": { "G": 1e6, "nu": 0.3 } },
-                  "density": 2000, "initial_velocity": [1.0, 0.0] } ],
-    "walls": [ { "name": "base", "region": { "rectangle": [-0.6, -0.15, 1.0, 0.0] },
-                 "contact": "free_slip" } ],
-    "end": { "time": 1.0 } })",
-                           "block");
-  j.merge_patch(parse_json_text(R"({"options": )" + options + "}", "patch"));
-  return j;
+/// The free 0.8 x 0.8 m SSPH block of shipped_problem.hpp (dx 0.1) on a free-slip base,
+/// options `options`.
+std::string on_free_slip_base(const std::string& options) {
+  return R"({"walls": [{"name": "base", "region": {"rectangle": [-0.6, -0.3, 1.4, 0.0]},
+             "contact": "free_slip"}], "options": )" +
+         options + "}";
 }
 
 struct Slide {
@@ -43,9 +29,11 @@ struct Slide {
   double max_vy = 0.0;       ///< max |v_y| [m/s]
 };
 
+/// The block moving at 1 m/s along the base for `steps` steps.
 Slide slide(const std::string& options, int steps) {
-  residual::LoadedRun r = residual::load_run(sliding_block(options), test::test_file());
-  Simulation s(r.numerics, std::move(r.problem));
+  Simulation s = test::free_block_simulation(on_free_slip_base(options));
+  for (int a = 0; a < s.n_free(); ++a) s.set_velocity(a, 1.0, 0.0);
+  s.refresh_boundary();
   const double dt = s.stable_dt();
   for (int k = 0; k < steps; ++k) REQUIRE(s.step(dt));
   Slide out;
@@ -64,7 +52,7 @@ TEST_CASE(
     "f_partners: a block sliding on a free-slip base keeps F = I and its speed over the "
     "sticking partners",
     "[f_partners][hourglass]") {
-  const int steps = 200;  // 0.2 dx of slip at least (dt >= 5e-5 s at c_p = 42 m/s)
+  const int steps = 200;  // about 0.11 s: a slip of one spacing (dt 5.7e-4 s at c_p = 42 m/s)
   // Without hourglass control the block's speed changes by about 2e-8 m/s over these steps
   // whatever the partners (the base's dummies at the block's moving ends); the bounds below
   // separate that from what the option changes (1e-3 and more).
@@ -85,9 +73,7 @@ TEST_CASE(
 
 TEST_CASE("f_partners: refused values", "[f_partners][input]") {
   auto load = [](const std::string& options, const std::string& method) {
-    Json j = sliding_block(options);
-    j["method"] = method;
-    residual::load_run(j, test::test_file());
+    test::free_block(R"({"method": ")" + method + R"(", "options": )" + options + "}");
   };
   CHECK_THROWS_WITH(load(R"({"f_partners": "some"})", "ssph"),
                     Catch::Contains("/options/f_partners"));
