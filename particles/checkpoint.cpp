@@ -286,6 +286,7 @@ void save(Writer& w, const engine::ParticleData& d) {
   w.states(d.state);
   for (const auto* v : {&d.F, &d.F_new, &d.L_A, &d.L}) w.mat2s(*v);
   w.i64s(d.floor_resets);
+  w.i64s(d.dilation_caps);
   w.i8s(d.status);
   // The reference of the last reset (options.reference_update; empty before one).
   for (const auto* v : {&d.Xr, &d.Yr, &d.rho_ref}) w.f64s(*v);
@@ -312,6 +313,7 @@ void restore(Reader& r, engine::ParticleData& d) {
   d.state = sized(r.states());
   for (auto* v : {&d.F, &d.F_new, &d.L_A, &d.L}) *v = sized(r.mat2s());
   d.floor_resets = sized(r.i64s());
+  d.dilation_caps = sized(r.i64s());
   d.status = sized(r.i8s());
   auto sized_or_empty = [&](auto v) { return v.empty() ? v : sized(std::move(v)); };
   for (auto* v : {&d.Xr, &d.Yr, &d.rho_ref}) *v = sized_or_empty(r.f64s());

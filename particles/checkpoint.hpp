@@ -20,7 +20,8 @@
 namespace geo::particles::checkpoint {
 
 inline constexpr char kMagic[8] = {'G', 'E', 'O', 'P', 'C', 'K', 'P', 'T'};
-inline constexpr std::uint32_t kVersion = 4;  ///< 3: the reference reset; 4: X, Y (shifting)
+/// 3: the reference reset; 4: X, Y (shifting); 5: the options.max_dilation counters
+inline constexpr std::uint32_t kVersion = 5;
 /// The file's name in a run's output folder.
 inline constexpr const char* kFileName = "checkpoint.bin";
 

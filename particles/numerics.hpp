@@ -152,6 +152,12 @@ struct Options {
   /// correction returns a tensile stress to the apex: for pressure-dependent models (SYS
   /// Cam-clay) whose stiffness vanishes at p = 0, where the substepping fails as p -> 0.
   double stress_floor = 0.0;
+  /// Largest volume ratio J = rho0 / rho of a body particle [-] (0: off; docs/particles.md
+  /// §3.11): at rho <= rho0 / max_dilation the particle has separated from the continuum and
+  /// its L loses a positive trace (no further dilation; the deviatoric part is kept). Applied
+  /// where the density follows L (density_update "continuity", or deformation_gradient
+  /// "incremental").
+  double max_dilation = 2.0;
   /// Stress regularisation every `smoothing_every` steps (engine/stress_smoothing.hpp).
   StressSmoothingKind stress_smoothing = StressSmoothingKind::none;
   int smoothing_every = 0;

@@ -173,6 +173,9 @@ void read_options(ObjectReader& o, Numerics& c, Json& out) {
   op.stress_floor = o.number("stress_floor", 0.0);
   if (!(op.stress_floor >= 0.0) || !std::isfinite(op.stress_floor))
     o.fail("stress_floor", "must be >= 0 [stress]");
+  op.max_dilation = o.number("max_dilation", op.max_dilation);
+  if (!(op.max_dilation == 0.0 || op.max_dilation > 1.0) || !std::isfinite(op.max_dilation))
+    o.fail("max_dilation", "must be 0 (off) or > 1 (the largest volume ratio rho0/rho)");
   if (o.has("stress_smoothing")) {
     ObjectReader sm = o.object("stress_smoothing");
     op.stress_smoothing = pick<StressSmoothingKind>(sm, "kind", {"none", "shepard", "mls"}, "mls");
@@ -215,6 +218,7 @@ void read_options(ObjectReader& o, Numerics& c, Json& out) {
          {"artificial_viscosity", {{"alpha", op.av_alpha}, {"beta", op.av_beta}}},
          {"ke_limit", op.ke_limit},
          {"ke_floor", op.ke_floor},
+         {"max_dilation", op.max_dilation},
          {"threads", op.threads}};
   if (op.stab.kernel_correction || op.stab.as_epsilon > 0.0 || op.stab.xsph_epsilon > 0.0)
     out.update(stab_out);

@@ -131,6 +131,10 @@ void ProblemObserver::meta(const Simulation& sim, const RunStats& stats, Json& m
   if (stats.status == "completed") m["ended_by"] = stats.ended_by;
   if (sim.config().options.stress_floor > 0.0) m["stress_floor_resets"] = sim.stress_floor_resets();
   if (sim.config().options.reference_update.on()) m["reference_resets"] = sim.reference_resets();
+  if (sim.dilation_capped_steps() > 0) {
+    m["dilation_capped_steps"] = sim.dilation_capped_steps();
+    m["dilation_capped_particles"] = sim.dilation_capped_particles();
+  }
   Json& conv = m["conventions"];
   conv["plane_strain"] =
       "2D plane strain: D_zz = 0, sig_zz kept; masses, energies and forces per unit thickness";

@@ -366,6 +366,18 @@ long Simulation::stress_floor_resets() const {
   return n;
 }
 
+long Simulation::dilation_capped_steps() const {
+  long n = 0;
+  for (long k : d_.dilation_caps) n += k;
+  return n;
+}
+
+int Simulation::dilation_capped_particles() const {
+  int n = 0;
+  for (long k : d_.dilation_caps) n += k > 0 ? 1 : 0;
+  return n;
+}
+
 double Simulation::max_body_speed() const { return measures::max_body_speed(d_); }
 
 Vec2 Simulation::body_momentum() const { return measures::body_momentum(d_); }

@@ -117,6 +117,10 @@ class Simulation {
   double kinetic_energy() const;
   /// Material updates replaced by the options.stress_floor reset so far (all body particles).
   long stress_floor_resets() const;
+  /// options.max_dilation: particle-steps whose dilation was stopped so far, and the body
+  /// particles stopped at least once.
+  long dilation_capped_steps() const;
+  int dilation_capped_particles() const;
   double max_body_speed() const;
   /// Sum over body particles of m v (per unit thickness).
   Vec2 body_momentum() const;

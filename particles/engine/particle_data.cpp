@@ -71,6 +71,7 @@ ParticleData make_particle_data(const problem::Problem& pb, BoundaryState bounda
   d.state = P.initial;
   d.F.assign(n, Mat2::Identity());
   d.floor_resets.assign(n, 0);
+  d.dilation_caps.assign(n, 0);
   d.F_new = d.F;
   d.theta.assign(n, polar_angle(Mat2::Identity()));
   d.L_A.assign(n, Mat2::Zero());

@@ -43,6 +43,7 @@ struct ParticleData {
   std::vector<double> theta;           ///< polar_angle(F) [rad] (cached)
   std::vector<double> spin;            ///< Green–Naghdi spin Omega_xy of the last step [1/time]
   std::vector<long> floor_resets;      ///< per particle: options.stress_floor resets
+  std::vector<long> dilation_caps;     ///< per particle: steps held at options.max_dilation
   std::vector<signed char> status;     ///< StepStatus of the current step (step_status.hpp)
 
   /// Updated total Lagrangian (options.reference_update; engine/reference_update.hpp): the

@@ -15,7 +15,8 @@ StateUpdate::StateUpdate(const problem::Problem& pb, const Numerics& numerics)
       reference_(numerics.options.configuration == Configuration::reference),
       continuity_(numerics.options.density_update == DensityUpdate::continuity),
       incremental_(numerics.options.f_operator == FOperator::incremental),
-      stress_floor_(numerics.options.stress_floor) {
+      stress_floor_(numerics.options.stress_floor),
+      max_dilation_(continuity_ || incremental_ ? numerics.options.max_dilation : 0.0) {
   // Plane Green–Naghdi updates with cached polar angles (bit-identical to objective_advance).
   for (const auto& b : pb.bodies) {
     models_.push_back(b.material.model);
@@ -87,7 +88,17 @@ void StateUpdate::advance_particles(const std::vector<problem::Group>& groups,
     }
     // G at x^{n+1} uses F^{n+1} (relative to the reference)
     if (reference_) ops.map_reference_row(a, reset ? d.F_rel[a] : d.F_new[a]);
-    const Mat2 L = 0.5 * (d.L_A[a] + kin.velocity_gradient(d, t, a));
+    Mat2 L = 0.5 * (d.L_A[a] + kin.velocity_gradient(d, t, a));
+    // options.max_dilation: a body particle whose volume has grown to J_max times its initial
+    // one (rho <= rho0 / J_max) has separated from the continuum and dilates no further; L
+    // keeps its deviatoric part (docs/particles.md §3.11).
+    if (max_dilation_ > 0.0 && a < d.n_free && d.rho[a] * max_dilation_ <= d.rho0[a] &&
+        L.trace() > 0.0) {
+      const double half = 0.5 * L.trace();
+      L(0, 0) -= half;
+      L(1, 1) -= half;
+      ++d.dilation_caps[a];
+    }
     d.L[a] = L;
     if (incremental_ && !kinematics::Kinematics::incremental_F(L, dt, d.F[a], d.F_new[a]) &&
         d.status[a] == kOk)

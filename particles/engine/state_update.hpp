@@ -58,6 +58,8 @@ class StateUpdate {
   models::RateKind rate_;
   bool reference_, continuity_, incremental_;
   double stress_floor_;
+  /// options.max_dilation (J_max; 0: off), applied where the density follows L.
+  double max_dilation_;
 };
 
 }  // namespace geo::particles::state_update

@@ -287,3 +287,74 @@ TEST_CASE(
     CHECK(s.n_free() == 301);
   }
 }
+
+TEST_CASE(
+    "a particle thrown off an SSPH column's free face separates at max_dilation, then flies "
+    "ballistically; the run completes",
+    "[problem][collapse]") {
+  // The collapse files' SSPH settings (sum form, "sph" fallback at cond K > 20) on the 8 mm
+  // column, plus one particle beside its free face, on the lattice's next column, thrown off
+  // at (2, 0.5) m/s: its row thins out (second order, then the SPH fallback, then none) and
+  // its neighbours recede, so its L dilates it. Eq. (9)'s L carries rho_b / rho_a, which grows
+  // as rho_a falls (data/problems/README.md, the 2 mm SSPH breakdown); options.max_dilation
+  // stops the dilation at J = rho0 / rho = max_dilation. At 8 mm the pebble leaves its last
+  // neighbour at J = 1.29 (measured without the cap), so caps below that exercise the rule.
+  geo::Json j = geo::parse_json_text(kColumn, "column");
+  j["method"] = "ssph";
+  j["options"]["ill_conditioned"] = "sph";
+  j["options"]["fallback_cond"] = 20;
+  geo::Json pebble = j["bodies"][0];
+  pebble["name"] = "pebble";
+  pebble["region"] = {{"rectangle", {0.200, 0.048, 0.208, 0.056}}};
+  pebble.erase("initial_stress");
+  pebble["initial_velocity"] = {2.0, 0.5};
+  j["bodies"].push_back(pebble);
+  for (const double j_max : {1.1, 1.2}) {
+    INFO("max_dilation " << j_max);
+    j["options"]["max_dilation"] = j_max;
+    Simulation s = make_simulation(parse_run_file(j, test_file()));
+    REQUIRE(s.n_free() == 301);
+    const int p = s.n_free() - 1;  // the pebble
+    REQUIRE(s.X()[p] == Approx(0.204));
+    REQUIRE(s.Y()[p] == Approx(0.052));
+    REQUIRE(s.neighbor_count(p) > 5);  // starts in the column's support
+    double m0 = 0.0;
+    for (int a = 0; a < s.n_free(); ++a) m0 += s.mass(a);
+    double t_iso = NAN, vx_iso = NAN, vy_iso = NAN, rho_min = 1e300, rho_iso = NAN;
+    while (s.time() < 0.05) {
+      INFO("t = " << s.time() << ", breakdown: " << s.breakdown().reason);
+      REQUIRE(s.step(s.stable_dt()));
+      for (int a = 0; a < s.n_free(); ++a) rho_min = std::min(rho_min, s.density()[a]);
+      if (std::isnan(t_iso) && s.neighbor_count(p) == 0) {
+        t_iso = s.time();
+        vx_iso = s.vx()[p];
+        vy_iso = s.vy()[p];
+        rho_iso = s.density()[p];
+      }
+    }
+    INFO("isolated at t = " << t_iso << ", rho there " << rho_iso << ", rho_min " << rho_min
+                            << ", capped steps " << s.dilation_capped_steps());
+    // It has separated: alone, at the cap (it dilated to it and no further).
+    REQUIRE(!std::isnan(t_iso));
+    CHECK(s.solve_mode()[p] == kSolveIsolated);
+    CHECK(s.dilation_capped_steps() > 0);
+    CHECK(s.density()[p] == Approx(2650.0 / j_max).epsilon(0.02));
+    // No body particle dilates past the cap by more than one step's increment.
+    CHECK(rho_min >= 0.98 * 2650.0 / j_max);
+    // Ballistic after it lost its last neighbour: gravity alone (vx exact, vy by g t to the
+    // kick spans' offset, at most one step's g dt).
+    CHECK(s.vx()[p] == vx_iso);
+    CHECK(s.vy()[p] - vy_iso == Approx(-9.81 * (s.time() - t_iso)).margin(9.81 * 2e-5));
+    CHECK(s.density()[p] == rho_iso);
+    // Particle count, masses, finiteness.
+    CHECK(s.n_free() == 301);
+    double m1 = 0.0;
+    int finite = 0;
+    for (int a = 0; a < s.n_free(); ++a) {
+      m1 += s.mass(a);
+      finite += std::isfinite(s.x()[a] + s.y()[a] + s.vx()[a] + s.vy()[a]) ? 1 : 0;
+    }
+    CHECK(m1 == m0);
+    CHECK(finite == 301);
+  }
+}
