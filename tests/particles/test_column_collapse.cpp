@@ -198,6 +198,17 @@ TEST_CASE("SSPH with ill_conditioned \"sph\" everywhere is SPH", "[problem][coll
 
 namespace {
 
+/// Adds a body of one 8 mm particle ("pebble", the column's material, zero stress) at (x, y)
+/// with velocity (vx, vy) to the column's run file j.
+void add_pebble(geo::Json& j, double x, double y, double vx, double vy) {
+  geo::Json pebble = j["bodies"][0];
+  pebble["name"] = "pebble";
+  pebble["region"] = {{"rectangle", {x - 0.004, y - 0.004, x + 0.004, y + 0.004}}};
+  pebble.erase("initial_stress");
+  pebble["initial_velocity"] = {vx, vy};
+  j["bodies"].push_back(pebble);
+}
+
 /// Largest |ΔP − impulse| over `steps` steps of s, as a fraction of the weight's impulse M g t.
 /// The leapfrog kick of step n spans (dt_{n-1} + dt_n)/2 (dt_0/2 for the first,
 /// engine/time_step.cpp), so ΔP = Σ_a m_a Δv_a must equal that span times M g − Σ_groups
@@ -232,12 +243,7 @@ TEST_CASE(
   // The column plus one particle ("pebble") alone at x = (0.4, 0.15) m thrown at (1, 1) m/s:
   // no neighbour, so only gravity acts on it (no breakdown, no fallback failure).
   geo::Json j = geo::parse_json_text(kColumn, "column");
-  geo::Json pebble = j["bodies"][0];
-  pebble["name"] = "pebble";
-  pebble["region"] = {{"rectangle", {0.396, 0.146, 0.404, 0.154}}};
-  pebble.erase("initial_stress");
-  pebble["initial_velocity"] = {1.0, 1.0};
-  j["bodies"].push_back(pebble);
+  add_pebble(j, 0.4, 0.15, 1.0, 1.0);
   struct Case {
     const char* name;
     geo::Json patch;
@@ -303,12 +309,7 @@ TEST_CASE(
   j["method"] = "ssph";
   j["options"]["ill_conditioned"] = "sph";
   j["options"]["fallback_cond"] = 20;
-  geo::Json pebble = j["bodies"][0];
-  pebble["name"] = "pebble";
-  pebble["region"] = {{"rectangle", {0.200, 0.048, 0.208, 0.056}}};
-  pebble.erase("initial_stress");
-  pebble["initial_velocity"] = {2.0, 0.5};
-  j["bodies"].push_back(pebble);
+  add_pebble(j, 0.204, 0.052, 2.0, 0.5);
   for (const double j_max : {1.1, 1.2}) {
     INFO("max_dilation " << j_max);
     j["options"]["max_dilation"] = j_max;
