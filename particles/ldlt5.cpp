@@ -1,5 +1,6 @@
 #include "particles/ldlt5.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -92,6 +93,43 @@ double Ldlt5::max_abs_l() const {
 #pragma GCC unroll 5
     for (int i = j + 1; i < kN; ++i) l = std::max(l, std::abs(a_[j * kN + i]));
   return l;
+}
+
+double Ldlt5::inverse_norm1() const {
+  const double* a = a_;
+  auto L = [a](int i, int j) { return a[j * kN + i]; };
+  // M = L^-1 (unit lower triangular), column by column.
+  double m[kN][kN] = {};
+#pragma GCC unroll 5
+  for (int j = 0; j < kN; ++j) {
+    m[j][j] = 1.0;
+#pragma GCC unroll 5
+    for (int i = j + 1; i < kN; ++i) {
+      double s = L(i, j);
+#pragma GCC unroll 5
+      for (int k = j + 1; k < i; ++k) s += L(i, k) * m[k][j];
+      m[i][j] = -s;
+    }
+  }
+  // Z = M^T D^-1 M (symmetric): Z_ij = sum_{k >= max(i, j)} M_ki M_kj / d_k; column sums of |Z|.
+  double inv_d[kN], col[kN] = {};
+#pragma GCC unroll 5
+  for (int k = 0; k < kN; ++k) inv_d[k] = 1.0 / a[k * 6];
+#pragma GCC unroll 5
+  for (int j = 0; j < kN; ++j) {
+#pragma GCC unroll 5
+    for (int i = j; i < kN; ++i) {
+      double z = 0.0;
+#pragma GCC unroll 5
+      for (int k = i; k < kN; ++k) z += m[k][i] * m[k][j] * inv_d[k];
+      col[j] += std::abs(z);
+      if (i > j) col[i] += std::abs(z);
+    }
+  }
+  double norm = col[0];
+#pragma GCC unroll 5
+  for (int j = 1; j < kN; ++j) norm = std::max(norm, col[j]);
+  return norm;
 }
 
 Ldlt5::Mat52 Ldlt5::solve_e12() const {

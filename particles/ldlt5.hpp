@@ -30,6 +30,11 @@ class Ldlt5 {
   /// Z = K^-1 [e1 e2] (Eigen's LDLT::solve(Mat52::Identity())).
   Mat52 solve_e12() const;
 
+  /// ||K^-1||_1 = ||L^-T D^-1 L^-1||_1 from the factors (the symmetric permutation keeps the
+  /// 1-norm), computed explicitly: not an estimate, and not bit-identical to anything of
+  /// Eigen's (ssph_operator.cpp uses it, with slack, in an upper bound of the condition number).
+  double inverse_norm1() const;
+
  private:
   double a_[25];  ///< the factors in Eigen's col-major layout: a_[j * 5 + i] = L_ij (i > j), D_j
   int t_[5];      ///< the transpositions: step k swapped rows/columns k and t_[k]

@@ -49,6 +49,7 @@ Simulation::Simulation(const Numerics& config, problem::Problem pb)
     // A first-order fallback that failed too (kSolveZerothOrder) is a support too small for
     // the lattice here, as a failed solve: refused. Isolated particles are not.
     if (ops_.mode()[a] != kSolveFailed && ops_.mode()[a] != kSolveZerothOrder) continue;
+    ops_.materialize_cond(d_);  // the message's condition number may be deferred
     const std::string where =
         "(" + std::to_string(d_.li[a]) + ", " + std::to_string(d_.lj[a]) + ")";
     throw InputError(

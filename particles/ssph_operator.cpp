@@ -17,11 +17,10 @@ namespace geo::particles {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// The fixed-size path is tried only for thresholds the bound (ldlt_condition_bound: the true
-/// condition number times 2.7 (1 + l)^8, 10^2-10^4 on full stencils) can meet: with the
-/// columns' fallback_cond 20 it never does and would be computed in vain before Eigen's path.
-/// (A speed choice only: both paths give the same bits.)
-constexpr double kFastPathMinThreshold = 1e3;
+/// The explicit-inverse bound (decide_from_factors) with this slack on ||K||_1 ||K^-1||_1, used
+/// where the rounding errors it must cover are below kTightMaxError (relative).
+constexpr double kTightSlack = 1.01;
+constexpr double kTightMaxError = 1e-6;
 using Mat52 = Eigen::Matrix<double, 5, 2>;
 
 inline Vec5 basis(double X, double Y) {
@@ -151,45 +150,62 @@ double ldlt_condition(const Eigen::LDLT<Mat5>& f) {
   return (rc > 0.0 && d.minCoeff() > 0.0) ? std::max(1.0 / rc, d.maxCoeff() / d.minCoeff()) : kInf;
 }
 
+/// ||K||_1 of the symmetric K from its lower triangle.
+double sym_norm1(const Mat5& K) {
+  double norm1 = 0.0;
+  for (int j = 0; j < 5; ++j) {
+    double c = 0.0;
+    for (int i = 0; i < 5; ++i) c += std::abs(i >= j ? K(i, j) : K(j, i));
+    norm1 = std::max(norm1, c);
+  }
+  return norm1;
+}
+
 /// A rigorous upper bound of ldlt_condition (inf when none is available) from the factors of
 /// K = P^T L D L^T P: ||K^-1||_1 <= ||L^-T||_1 ||D^-1||_1 ||L^-1||_1 <= (1 + l)^8 / min|d|
 /// (l = max |L_ij|, i > j: ||L^-1||_1, ||L^-1||_inf <= (1 + l)^(n-1) for a unit triangle,
 /// Higham 2002, Thm. 8.12). Eigen's estimate of ||K^-1||_1 (Hager/Higham) is a lower bound:
 /// norms ||K^-1 b||_1 / ||b||_1 of solves with the computed factors. The factor 2 * 4/3 is
 /// slack for the rounding of those solves and of ||K||_1. dmin, dmax = min, max |d_i|.
-double condition_bound(const Mat5& K, double dmin, double dmax, double l) {
+double condition_bound(double norm1, double dmin, double dmax, double l) {
   if (!(dmin > 0.0)) return kInf;
-  double norm1 = 0.0;  // ||K||_1 of the symmetric K from its lower triangle
-  for (int j = 0; j < 5; ++j) {
-    double c = 0.0;
-    for (int i = 0; i < 5; ++i) c += std::abs(i >= j ? K(i, j) : K(j, i));
-    norm1 = std::max(norm1, c);
-  }
   const double u = (1.0 + l) * (1.0 + l), g = u * u;  // (1 + l)^4 (pow: 100 instructions)
   const double bound = 2.0 * (4.0 / 3.0) * norm1 * g * g / dmin;
   const double ratio = dmax / dmin;
   return std::isfinite(bound) ? std::max(bound, ratio) : kInf;
 }
 
-/// condition_bound of Eigen's factorisation f of K.
-double ldlt_condition_bound(const Mat5& K, const Eigen::LDLT<Mat5>& f) {
-  if (f.info() != Eigen::Success) return kInf;
-  const Vec5 d = f.vectorD().cwiseAbs();
-  double l = 0.0;
-  const Mat5& m = f.matrixLDLT();
-  for (int j = 0; j < 5; ++j)
-    for (int i = j + 1; i < 5; ++i) l = std::max(l, std::abs(m(i, j)));
-  return condition_bound(K, d.minCoeff(), d.maxCoeff(), l);
-}
-
-/// condition_bound of the fixed-size factorisation (bit-identical factors to Eigen's).
-double ldlt_condition_bound(const Mat5& K, const Ldlt5& f) {
+/// Whether ldlt_condition(Eigen's LDLT of K) <= threshold, decided from the fixed-size factors
+/// f (bit-identical to Eigen's) where that needs no 1-norm estimate (the estimate is the
+/// expensive part: about ten 5 x 5 solves through Eigen): 1 yes, 0 no, -1 undecided.
+///  - No, when the pivot ratio max|d|/min|d| > threshold: ldlt_condition is its max with
+///    1/rcond, so the ratio is a lower bound of it.
+///  - Yes, when condition_bound <= threshold (full stencils against thresholds >= 1e3), or when
+///    the explicit bound kTightSlack ||K||_1 ||K^-1||_1 (Ldlt5::inverse_norm1) is: Eigen's
+///    1/rcond is ||K||_1 times the largest ||x||_1 / ||b||_1 of its solves K x = b, and every
+///    computed solve, Eigen's and those of the explicit inverse, is exact for a K perturbed by
+///    |dK| <= gamma_{3n+1} |L||D||L^T| (Higham 2002, Thm. 9.4 with U = D L^T), so the norms
+///    differ from the exact ones by a relative error below a small multiple of
+///    n u (1 + 4 l)^2 max|d| ||K^-1||_1 (|| |L||D||L^T| ||_1 <= (1 + 4 l)^2 max|d|) and of
+///    n u condition_bound (the entries of |L^-1|): where that is <= kTightMaxError the 1 %
+///    slack covers them many times over.
+///  - Undecided otherwise (near the threshold, or where a bound is not tight enough).
+/// Deciding from f changes no decision and no weight: both are Eigen's (tested against it).
+int decide_from_factors(const Mat5& K, const Ldlt5& f, double threshold) {
   double dmin = f.abs_d(0), dmax = dmin;
   for (int i = 1; i < 5; ++i) {
     dmin = std::min(dmin, f.abs_d(i));
     dmax = std::max(dmax, f.abs_d(i));
   }
-  return condition_bound(K, dmin, dmax, f.max_abs_l());
+  if (dmax / dmin > threshold) return 0;  // dmin > 0: Ldlt5 declines zero pivots
+  const double l = f.max_abs_l(), norm1 = sym_norm1(K);
+  const double loose = condition_bound(norm1, dmin, dmax, l);
+  if (loose <= threshold) return 1;
+  const double inv1 = f.inverse_norm1();
+  const double growth = (1.0 + 4.0 * l) * (1.0 + 4.0 * l) * dmax * inv1;
+  const double error = 20.0 * std::numeric_limits<double>::epsilon() * std::max(loose, growth);
+  if (error <= kTightMaxError && kTightSlack * norm1 * inv1 <= threshold) return 1;
+  return -1;
 }
 
 }  // namespace
@@ -247,27 +263,26 @@ SolveResult ssph_gradient_weights(int n, const double* rx, const double* ry, con
   const Mat52 E = Mat52::Identity();
   Mat52 Z;
   bool have = false;
+  int decision = -1;                                      // decide_from_factors
   std::optional<Eigen::SelfAdjointEigenSolver<Mat5>> es;  // only when needed
   if (!K.allFinite()) {
     r.cond = kInf;
-  } else if (Ldlt5 f5; s.solver == KSolver::ldlt && s.defer_cond &&
-                       threshold >= kFastPathMinThreshold && f5.factor(K) &&
-                       ldlt_condition_bound(K, f5) <= threshold) {
-    // The common case (current configuration, a well-conditioned K): the fixed-size
-    // factorisation, bit-identical to Eigen's, proves the row regular; cond is deferred.
+  } else if (Ldlt5 f5; s.solver == KSolver::ldlt && s.defer_cond && f5.factor(K) &&
+                       (decision = decide_from_factors(K, f5, threshold)) >= 0) {
+    // The common case (current configuration): the fixed-size factorisation, bit-identical
+    // to Eigen's, decides cond <= threshold; cond itself is deferred (ssph_condition_ldlt).
     r.cond = std::numeric_limits<double>::quiet_NaN();
     r.cond_deferred = true;
-    Z = f5.solve_e12();
-    have = true;
-  } else if (s.solver == KSolver::ldlt) {
-    const Eigen::LDLT<Mat5> f(K);
-    if (s.defer_cond && ldlt_condition_bound(K, f) <= threshold) {
-      r.cond = std::numeric_limits<double>::quiet_NaN();
-      r.cond_deferred = true;
-    } else {
-      r.cond = ldlt_condition(f);
+    if (decision == 1) {
+      Z = f5.solve_e12();
+      have = true;
     }
-    if (r.cond_deferred || r.cond <= threshold) {
+  } else if (s.solver == KSolver::ldlt) {
+    // Eigen's factorisation and 1-norm estimate (where the fixed-size factors declined: a
+    // zero pivot or a non-finite value; or left the decision open).
+    const Eigen::LDLT<Mat5> f(K);
+    r.cond = ldlt_condition(f);
+    if (r.cond <= threshold) {
       Z = f.solve(E);
       have = true;
     }

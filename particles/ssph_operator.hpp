@@ -36,9 +36,10 @@ struct SolveSettings {
   double fallback_cond = 1e6;
   double cond_limit = 1e12;
   double regularization = 1e-6;
-  /// ldlt only: when a rigorous upper bound of the condition number (below) is within the
-  /// threshold, skip the 1-norm estimate (the expensive part: about ten 5 x 5 solves) and
-  /// return SolveResult::cond_deferred; ssph_condition_ldlt() gives the exact value later.
+  /// ldlt only: where the fixed-size factors decide cond <= threshold without the 1-norm
+  /// estimate (the expensive part: about ten 5 x 5 solves) — a rigorous upper bound within
+  /// the threshold, or a pivot ratio (a lower bound) above it — skip the estimate and return
+  /// SolveResult::cond_deferred; ssph_condition_ldlt() gives the exact value later.
   bool defer_cond = false;
 };
 

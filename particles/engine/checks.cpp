@@ -17,6 +17,7 @@ std::optional<Failure> first_failure(const engine::ParticleData& d, const operat
       case engine::kOk:
         continue;
       case engine::kSingularK:
+        ops.materialize_cond(d);  // a deferred condition number (the positions are the build's)
         return Failure{a, "K numerically singular (condition number " +
                               format_double(ops.cond()[a]) + " above the limit " +
                               format_double(options.cond_limit) + ", " +

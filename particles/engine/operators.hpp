@@ -90,9 +90,10 @@ class Operators {
   std::vector<double> vol_;                                ///< m / rho of the last build
   bool volumes_given_ = false;  ///< rebuild_current: vol_ is set, the build keeps it
   bool stride_fitted_ = false;  ///< build_current has fitted the stride once
-  /// SSPH, current configuration: the 1-norm condition estimate of K is deferred when a
-  /// bound proves K regular enough (ssph_operator.hpp), and computed (bit-identically, from
-  /// the same neighbour table and positions) only when asked (materialize_cond).
+  /// SSPH, current configuration: the 1-norm condition estimate of K is deferred where the
+  /// factors decide the fallback without it (ssph_operator.hpp), and computed
+  /// (bit-identically, from the same neighbour table and positions) only when asked
+  /// (materialize_cond).
   mutable std::vector<double> cond_;
   mutable std::vector<char> cond_pending_;
   mutable bool any_cond_pending_ = false;

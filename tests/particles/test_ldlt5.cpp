@@ -165,7 +165,8 @@ TEST_CASE(
         REQUIRE(a.mode == b.mode);
         if (a.cond_deferred) {
           ++deferred;
-          CHECK(b.cond <= fallback_cond);  // the bound is rigorous
+          // Decided from the factors: by a rigorous bound (solved) or the pivot ratio (not).
+          CHECK((b.cond <= fallback_cond) == (a.mode == kSolveSecondOrder));
           CHECK(
               same_bits(ssph_condition_ldlt(n, s.rx.data(), s.ry.data(), s.w.data(), 1.2), b.cond));
         } else {
@@ -180,9 +181,9 @@ TEST_CASE(
       // Both branches are exercised.
       CHECK(second_order > 100);
       CHECK(fallbacks > 100);
-      // The bound (ssph_operator.cpp) proves cond <= 1e6 for most full stencils; it is far too
-      // loose for 20, so with the columns' fallback_cond every row takes the Eigen path.
-      if (fallback_cond > 1e3) CHECK(deferred > 100);
+      // The factors decide most rows at 1e6 (the bound of ssph_operator.cpp) and at the
+      // columns' 20 (the explicit-inverse bound, the pivot ratio).
+      CHECK(deferred > 1000);
     }
   }
 }
@@ -220,4 +221,64 @@ TEST_CASE(
     }
     if (threshold == 20.0) CHECK(fallbacks > 0);  // the edges and corners fall back at 20
   }
+}
+
+TEST_CASE(
+    "ssph_gradient_weights: deciding from the fixed-size factors keeps Eigen's decision at "
+    "thresholds across the free-surface condition numbers, also right at the threshold",
+    "[ssph][ldlt5]") {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> ang(0.0, 2.0 * M_PI), cut(-1.5, 2.5);
+  std::vector<Stencil> stencils;
+  std::vector<double> conds;  // Eigen's condition number of each
+  SolveSettings eigen;
+  eigen.ill = IllConditioned::sph;
+  eigen.defer_cond = false;
+  for (int t = 0; t < 4000; ++t) {
+    Stencil s = cut_stencil(rng, ang(rng), cut(rng), t % 2 == 0 ? 0.0 : 0.3);
+    if (s.n() == 0) continue;
+    std::vector<double> gx(s.n()), gy(s.n());
+    conds.push_back(ssph_gradient_weights(s.n(), s.rx.data(), s.ry.data(), s.w.data(), 1.2, eigen,
+                                          gx.data(), gy.data())
+                        .cond);
+    stencils.push_back(std::move(s));
+  }
+  // Thresholds spread over the range, and some equal to a stencil's condition number (the
+  // decision cond <= threshold then hinges on the last bit).
+  std::vector<double> thresholds = {3.0, 8.0, 20.0, 60.0, 200.0, 1e3, 1e5};
+  for (std::size_t k = 0; k < conds.size() && thresholds.size() < 17; k += 397)
+    if (std::isfinite(conds[k])) thresholds.push_back(conds[k]);
+  int deferred = 0, estimated = 0, accepted = 0, rejected = 0, deferred20 = 0, estimated20 = 0;
+  for (const double threshold : thresholds) {
+    SolveSettings fast = eigen;
+    fast.defer_cond = true;
+    fast.fallback_cond = threshold;
+    SolveSettings slow = eigen;
+    slow.fallback_cond = threshold;
+    for (std::size_t k = 0; k < stencils.size(); ++k) {
+      const Stencil& s = stencils[k];
+      const int n = s.n();
+      std::vector<double> gx(n), gy(n), ex(n), ey(n);
+      const SolveResult a = ssph_gradient_weights(n, s.rx.data(), s.ry.data(), s.w.data(), 1.2,
+                                                  fast, gx.data(), gy.data());
+      const SolveResult b = ssph_gradient_weights(n, s.rx.data(), s.ry.data(), s.w.data(), 1.2,
+                                                  slow, ex.data(), ey.data());
+      REQUIRE(a.mode == b.mode);
+      CHECK((b.mode == kSolveSecondOrder) == (conds[k] <= threshold));
+      (a.cond_deferred ? deferred : estimated) += 1;
+      if (threshold == 20.0) (a.cond_deferred ? deferred20 : estimated20) += 1;
+      (a.mode == kSolveSecondOrder ? accepted : rejected) += 1;
+      if (!a.cond_deferred) CHECK(same_bits(a.cond, b.cond));
+      int differing = 0;
+      for (int j = 0; j < n; ++j) differing += !same_bits(gx[j], ex[j]) || !same_bits(gy[j], ey[j]);
+      CHECK(differing == 0);
+    }
+  }
+  // The factors decide most rows (random cut stencils: 85 % at the columns' fallback_cond 20,
+  // where the column runs' profile shows Eigen's path almost never taken) ...
+  CHECK(deferred20 > 4 * estimated20);
+  CHECK(deferred > 4 * estimated);
+  CHECK(estimated > 0);  // ... and leave the ones at the threshold to the estimate
+  CHECK(accepted > 1000);
+  CHECK(rejected > 1000);
 }
