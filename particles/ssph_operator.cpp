@@ -197,10 +197,10 @@ int decide_from_factors(const Mat5& K, const Ldlt5& f, double threshold) {
     dmin = std::min(dmin, f.abs_d(i));
     dmax = std::max(dmax, f.abs_d(i));
   }
-  if (dmax / dmin > threshold) return 0;  // dmin > 0: Ldlt5 declines zero pivots
   const double l = f.max_abs_l(), norm1 = sym_norm1(K);
   const double loose = condition_bound(norm1, dmin, dmax, l);
   if (loose <= threshold) return 1;
+  if (dmax / dmin > threshold) return 0;  // dmin > 0: Ldlt5 declines zero pivots
   const double inv1 = f.inverse_norm1();
   const double growth = (1.0 + 4.0 * l) * (1.0 + 4.0 * l) * dmax * inv1;
   const double error = 20.0 * std::numeric_limits<double>::epsilon() * std::max(loose, growth);
