@@ -31,6 +31,12 @@ class MpsDeformation {
   /// per register, each lane the scalar operations, so the bits are add()'s).
   void add_row(int a, int n, const int* idx, const double* w, const double* X, const double* Y,
                const double* x, const double* y);
+  /// The sums as accumulated elsewhere (A symmetric: A(1, 0) is not read).
+  void set_sums(const Mat2& A, const Mat2& B) {
+    a_ = A;
+    a_(1, 0) = 0.0;
+    b_ = B;
+  }
   /// F = B A^-1 (corrected), or A^-1 B^T, the formula as printed in the paper, which is
   /// F^T (docs/particles.md §5.1). Returns false when A is singular (relative determinant
   /// below 1e-12) or the result is not finite.

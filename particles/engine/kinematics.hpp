@@ -21,6 +21,14 @@ class Kinematics {
   /// F at particle a from its table row (Eq. (11) or the gradient form); false if singular.
   bool deformation_gradient(const engine::ParticleData& d, const operators::NeighbourTable& t,
                             int a, Mat2& F) const;
+  /// Whether deformation_and_velocity_gradient applies: Eq. (11) F in the current
+  /// configuration (L's G does not depend on F there).
+  bool fused_F_and_L() const { return f_operator_ == FOperator::eq11 && !reference_; }
+  /// deformation_gradient and velocity_gradient in one loop over the row (fused_F_and_L()):
+  /// the same accumulators, summed in the same order, so the same bits.
+  bool deformation_and_velocity_gradient(const engine::ParticleData& d,
+                                         const operators::NeighbourTable& t, int a, Mat2& F,
+                                         Mat2& L) const;
   /// F for every operator particle except the dummy ones (F = I) into F (kept with
   /// f_operator "incremental"); a singular one marks status kSingularF.
   void compute_F(engine::ParticleData& d, const operators::NeighbourTable& t, std::vector<Mat2>& F,

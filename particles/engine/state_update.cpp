@@ -66,10 +66,12 @@ void StateUpdate::advance_particles(const std::vector<problem::Group>& groups,
       continue;
     }
     if (!reference_ && mode[a] == kSolveFailed) d.status[a] = engine::kSingularK;
-    Mat2 f;
+    Mat2 f, L1;  // L1: L at x^{n+1} when computed with F (one loop over the row)
+    const bool fused = !incremental_ && kin.fused_F_and_L();
     if (incremental_) {
       // set below from L
-    } else if (kin.deformation_gradient(d, t, a, f)) {
+    } else if (fused ? kin.deformation_and_velocity_gradient(d, t, a, f, L1)
+                     : kin.deformation_gradient(d, t, a, f)) {
       // f is relative to the operator's reference: after a reset F = F_rel F_ref.
       if (reset) {
         d.F_rel[a] = f;
@@ -87,7 +89,7 @@ void StateUpdate::advance_particles(const std::vector<problem::Group>& groups,
     }
     // G at x^{n+1} uses F^{n+1} (relative to the reference)
     if (reference_) ops.map_reference_row(a, reset ? d.F_rel[a] : d.F_new[a]);
-    const Mat2 L = 0.5 * (d.L_A[a] + kin.velocity_gradient(d, t, a));
+    const Mat2 L = 0.5 * (d.L_A[a] + (fused ? L1 : kin.velocity_gradient(d, t, a)));
     d.L[a] = L;
     if (incremental_ && !kinematics::Kinematics::incremental_F(L, dt, d.F[a], d.F_new[a]) &&
         d.status[a] == kOk)
