@@ -2,36 +2,21 @@
 
 #include <cmath>
 #include <numbers>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace geo::particles {
 
 void MpsDeformation::add_row(int a, int n, const int* idx, const double* w, const double* X,
                              const double* Y, const double* x, const double* y) {
 #if defined(__SSE2__)
-  // Lanes: (a00, a11) += (s X, s Y) (X, Y); (a01, -) += (s X, s Y) (Y, X); (b00, b10) +=
-  // (s x, s y) X; (b01, b11) += (s x, s y) Y, with s = w / (X X + Y Y).
-  __m128d ad = _mm_setr_pd(a_(0, 0), a_(1, 1)), ao = _mm_setr_pd(a_(0, 1), 0.0);
-  __m128d b0 = _mm_setr_pd(b_(0, 0), b_(1, 0)), b1 = _mm_setr_pd(b_(0, 1), b_(1, 1));
+  MpsLanes v;
+  v.ad = _mm_setr_pd(a_(0, 0), a_(1, 1)), v.ao = _mm_setr_pd(a_(0, 1), 0.0);
+  v.b0 = _mm_setr_pd(b_(0, 0), b_(1, 0)), v.b1 = _mm_setr_pd(b_(0, 1), b_(1, 1));
   const __m128d Ra = _mm_setr_pd(X[a], Y[a]), ra = _mm_setr_pd(x[a], y[a]);
   for (int k = 0; k < n; ++k) {
     const int b = idx[k];
-    const __m128d R = _mm_sub_pd(_mm_setr_pd(X[b], Y[b]), Ra);  // (X, Y)
-    const __m128d r = _mm_sub_pd(_mm_setr_pd(x[b], y[b]), ra);  // (x, y)
-    const __m128d R2 = _mm_mul_pd(R, R);
-    const __m128d s = _mm_set1_pd(w[k] / _mm_cvtsd_f64(_mm_add_sd(R2, _mm_unpackhi_pd(R2, R2))));
-    const __m128d sR = _mm_mul_pd(s, R), sr = _mm_mul_pd(s, r);
-    ad = _mm_add_pd(ad, _mm_mul_pd(sR, R));
-    ao = _mm_add_pd(ao, _mm_mul_pd(sR, _mm_shuffle_pd(R, R, 1)));
-    b0 = _mm_add_pd(b0, _mm_mul_pd(sr, _mm_unpacklo_pd(R, R)));
-    b1 = _mm_add_pd(b1, _mm_mul_pd(sr, _mm_unpackhi_pd(R, R)));
+    v.add(w[k], _mm_sub_pd(_mm_setr_pd(X[b], Y[b]), Ra), _mm_sub_pd(_mm_setr_pd(x[b], y[b]), ra));
   }
-  auto lo = [](__m128d v) { return _mm_cvtsd_f64(v); };
-  auto hi = [](__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); };
-  a_(0, 0) = lo(ad), a_(1, 1) = hi(ad), a_(0, 1) = lo(ao);
-  b_(0, 0) = lo(b0), b_(1, 0) = hi(b0), b_(0, 1) = lo(b1), b_(1, 1) = hi(b1);
+  set_sums(v);
 #else
   for (int k = 0; k < n; ++k) {
     const int b = idx[k];

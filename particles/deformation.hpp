@@ -2,6 +2,9 @@
 /// Deformation gradient by the paper's Eq. (11) (MPS type, after Shao et al. 2013), 2D polar
 /// decomposition (Eqs. (12)-(13)) and the Green–Naghdi spin (Eq. (14)).
 #include <Eigen/Dense>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "models/tensor.hpp"
 #include "particles/numerics.hpp"
@@ -10,6 +13,27 @@ namespace geo::particles {
 
 using Mat2 = Eigen::Matrix2d;
 using Vec2 = Eigen::Vector2d;
+
+#if defined(__SSE2__)
+/// Eq. (11)'s sums (MpsDeformation) two per SSE2 register: (a00, a11), (a01, -), (b00, b10),
+/// (b01, b11); each lane MpsDeformation::add's operations, so the same bits.
+struct MpsLanes {
+  __m128d ad = _mm_setzero_pd(), ao = _mm_setzero_pd(), b0 = _mm_setzero_pd(),
+          b1 = _mm_setzero_pd();
+  /// One partner with weight w, R = (X, Y) = X_ab and r = (x, y) = x_ab: s = w / (X X + Y Y),
+  /// (a00, a11) += (s X, s Y) (X, Y); (a01, -) += (s X, s Y) (Y, X); (b00, b10) += (s x, s y) X;
+  /// (b01, b11) += (s x, s y) Y.
+  void add(double w, __m128d R, __m128d r) {
+    const __m128d R2 = _mm_mul_pd(R, R);
+    const __m128d s = _mm_set1_pd(w / _mm_cvtsd_f64(_mm_add_sd(R2, _mm_unpackhi_pd(R2, R2))));
+    const __m128d sR = _mm_mul_pd(s, R), sr = _mm_mul_pd(s, r);
+    ad = _mm_add_pd(ad, _mm_mul_pd(sR, R));
+    ao = _mm_add_pd(ao, _mm_mul_pd(sR, _mm_shuffle_pd(R, R, 1)));
+    b0 = _mm_add_pd(b0, _mm_mul_pd(sr, _mm_unpacklo_pd(R, R)));
+    b1 = _mm_add_pd(b1, _mm_mul_pd(sr, _mm_unpackhi_pd(R, R)));
+  }
+};
+#endif
 
 /// Accumulates Eq. (11) for one particle:
 ///   A = sum_b w_b X_ab (x) X_ab / |X_ab|^2,   B = sum_b w_b x_ab (x) X_ab / |X_ab|^2,
@@ -31,12 +55,15 @@ class MpsDeformation {
   /// per register, each lane the scalar operations, so the bits are add()'s).
   void add_row(int a, int n, const int* idx, const double* w, const double* X, const double* Y,
                const double* x, const double* y);
-  /// The sums as accumulated elsewhere (A symmetric: A(1, 0) is not read).
-  void set_sums(const Mat2& A, const Mat2& B) {
-    a_ = A;
-    a_(1, 0) = 0.0;
-    b_ = B;
+#if defined(__SSE2__)
+  /// The sums as accumulated in MpsLanes (add_row, or a loop that also sums other things).
+  void set_sums(const MpsLanes& v) {
+    auto lo = [](__m128d x) { return _mm_cvtsd_f64(x); };
+    auto hi = [](__m128d x) { return _mm_cvtsd_f64(_mm_unpackhi_pd(x, x)); };
+    a_(0, 0) = lo(v.ad), a_(1, 1) = hi(v.ad), a_(0, 1) = lo(v.ao);
+    b_(0, 0) = lo(v.b0), b_(1, 0) = hi(v.b0), b_(0, 1) = lo(v.b1), b_(1, 1) = hi(v.b1);
   }
+#endif
   /// F = B A^-1 (corrected), or A^-1 B^T, the formula as printed in the paper, which is
   /// F^T (docs/particles.md §5.1). Returns false when A is singular (relative determinant
   /// below 1e-12) or the result is not finite.

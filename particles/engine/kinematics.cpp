@@ -109,33 +109,23 @@ bool Kinematics::deformation_and_velocity_gradient(const engine::ParticleData& d
   const double *w = t.w.data() + off, *gx = t.gx.data() + off, *gy = t.gy.data() + off;
   const double *X = d.ref_X().data(), *Y = d.ref_Y().data(), *x = d.x.data(), *y = d.y.data();
   const double *vx = d.vx.data(), *vy = d.vy.data(), *rho = d.rho.data();
-  __m128d ad = _mm_setzero_pd(), ao = ad, b0 = ad, b1 = ad, c0 = ad, c1 = ad;
+  MpsLanes v;
+  __m128d c0 = _mm_setzero_pd(), c1 = c0;
   const __m128d Ra = _mm_setr_pd(X[a], Y[a]), ra = _mm_setr_pd(x[a], y[a]);
   const __m128d va = _mm_setr_pd(vx[a], vy[a]);
   const bool mw = mass_weighted_;
   for (int k = 0; k < n; ++k) {
     const int b = idx[k];
-    const __m128d R = _mm_sub_pd(_mm_setr_pd(X[b], Y[b]), Ra);  // (X, Y)
-    const __m128d r = _mm_sub_pd(_mm_setr_pd(x[b], y[b]), ra);  // (x, y)
-    const __m128d R2 = _mm_mul_pd(R, R);
-    const __m128d s = _mm_set1_pd(w[k] / _mm_cvtsd_f64(_mm_add_sd(R2, _mm_unpackhi_pd(R2, R2))));
-    const __m128d sR = _mm_mul_pd(s, R), sr = _mm_mul_pd(s, r);
-    ad = _mm_add_pd(ad, _mm_mul_pd(sR, R));
-    ao = _mm_add_pd(ao, _mm_mul_pd(sR, _mm_shuffle_pd(R, R, 1)));
-    b0 = _mm_add_pd(b0, _mm_mul_pd(sr, _mm_unpacklo_pd(R, R)));
-    b1 = _mm_add_pd(b1, _mm_mul_pd(sr, _mm_unpackhi_pd(R, R)));
+    v.add(w[k], _mm_sub_pd(_mm_setr_pd(X[b], Y[b]), Ra), _mm_sub_pd(_mm_setr_pd(x[b], y[b]), ra));
     __m128d dv = _mm_sub_pd(_mm_setr_pd(vx[b], vy[b]), va);
     if (mw) dv = _mm_mul_pd(_mm_set1_pd(rho[b]), dv);
     c0 = _mm_add_pd(c0, _mm_mul_pd(dv, _mm_set1_pd(gx[k])));
     c1 = _mm_add_pd(c1, _mm_mul_pd(dv, _mm_set1_pd(gy[k])));
   }
-  auto lo = [](__m128d v) { return _mm_cvtsd_f64(v); };
-  auto hi = [](__m128d v) { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); };
-  Mat2 A, B;
-  A << lo(ad), lo(ao), 0.0, hi(ad);
-  B << lo(b0), lo(b1), hi(b0), hi(b1);
   MpsDeformation md;
-  md.set_sums(A, B);
+  md.set_sums(v);
+  auto lo = [](__m128d x) { return _mm_cvtsd_f64(x); };
+  auto hi = [](__m128d x) { return _mm_cvtsd_f64(_mm_unpackhi_pd(x, x)); };
   L << lo(c0), lo(c1), hi(c0), hi(c1);
   if (mw) L = L / d.rho[a];
   return md.compute(f_formula_, F);

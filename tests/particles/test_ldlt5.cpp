@@ -72,6 +72,33 @@ bool check_against_eigen(const Ldlt5::Mat5& K) {
   return true;
 }
 
+/// cut_stencil through a random line (angle uniform, offset -1.5..2.5: full to a few neighbours).
+Stencil random_cut_stencil(std::mt19937& rng, double jitter) {
+  std::uniform_real_distribution<double> ang(0.0, 2.0 * M_PI), cut(-1.5, 2.5);
+  const double angle = ang(rng);
+  return cut_stencil(rng, angle, cut(rng), jitter);
+}
+
+/// ssph_gradient_weights on stencil s with settings `fast` and `slow`: both results and
+/// whether every weight has the same bits.
+struct TwoSolves {
+  SolveResult a, b;
+  bool same_weights;
+};
+TwoSolves solve_twice(const Stencil& s, const SolveSettings& fast, const SolveSettings& slow) {
+  const int n = s.n();
+  std::vector<double> gx(n), gy(n), ex(n), ey(n);
+  TwoSolves r;
+  r.a = ssph_gradient_weights(n, s.rx.data(), s.ry.data(), s.w.data(), 1.2, fast, gx.data(),
+                              gy.data());
+  r.b = ssph_gradient_weights(n, s.rx.data(), s.ry.data(), s.w.data(), 1.2, slow, ex.data(),
+                              ey.data());
+  int differing = 0;
+  for (int k = 0; k < n; ++k) differing += !same_bits(gx[k], ex[k]) || !same_bits(gy[k], ey[k]);
+  r.same_weights = differing == 0;
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("Ldlt5 equals Eigen's LDLT bit for bit on random symmetric matrices", "[ssph][ldlt5]") {
@@ -143,7 +170,6 @@ TEST_CASE(
     "Eigen path on free-surface stencils",
     "[ssph][ldlt5]") {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> ang(0.0, 2.0 * M_PI), cut(-1.5, 2.5);
   for (const double fallback_cond : {20.0, 1e6}) {
     for (const IllConditioned ill : {IllConditioned::sph, IllConditioned::first_order}) {
       SolveSettings fast;  // defer_cond: the fixed-size path where the bound allows it
@@ -154,14 +180,11 @@ TEST_CASE(
       eigen.defer_cond = false;
       int second_order = 0, fallbacks = 0, deferred = 0;
       for (int t = 0; t < 3000; ++t) {
-        const Stencil s = cut_stencil(rng, ang(rng), cut(rng), t % 2 == 0 ? 0.0 : 0.25);
+        const Stencil s = random_cut_stencil(rng, t % 2 == 0 ? 0.0 : 0.25);
         const int n = s.n();
         if (n == 0) continue;
-        std::vector<double> gx(n), gy(n), ex(n), ey(n);
-        const SolveResult a = ssph_gradient_weights(n, s.rx.data(), s.ry.data(), s.w.data(), 1.2,
-                                                    fast, gx.data(), gy.data());
-        const SolveResult b = ssph_gradient_weights(n, s.rx.data(), s.ry.data(), s.w.data(), 1.2,
-                                                    eigen, ex.data(), ey.data());
+        const TwoSolves two = solve_twice(s, fast, eigen);
+        const SolveResult &a = two.a, &b = two.b;
         REQUIRE(a.mode == b.mode);
         if (a.cond_deferred) {
           ++deferred;
@@ -172,10 +195,7 @@ TEST_CASE(
         } else {
           CHECK(same_bits(a.cond, b.cond));
         }
-        int differing = 0;
-        for (int k = 0; k < n; ++k)
-          differing += !same_bits(gx[k], ex[k]) || !same_bits(gy[k], ey[k]);
-        CHECK(differing == 0);
+        CHECK(two.same_weights);
         (a.mode == kSolveSecondOrder ? second_order : fallbacks) += 1;
       }
       // Both branches are exercised.
@@ -228,14 +248,13 @@ TEST_CASE(
     "thresholds across the free-surface condition numbers, also right at the threshold",
     "[ssph][ldlt5]") {
   std::mt19937 rng(23);
-  std::uniform_real_distribution<double> ang(0.0, 2.0 * M_PI), cut(-1.5, 2.5);
   std::vector<Stencil> stencils;
   std::vector<double> conds;  // Eigen's condition number of each
   SolveSettings eigen;
   eigen.ill = IllConditioned::sph;
   eigen.defer_cond = false;
   for (int t = 0; t < 4000; ++t) {
-    Stencil s = cut_stencil(rng, ang(rng), cut(rng), t % 2 == 0 ? 0.0 : 0.3);
+    Stencil s = random_cut_stencil(rng, t % 2 == 0 ? 0.0 : 0.3);
     if (s.n() == 0) continue;
     std::vector<double> gx(s.n()), gy(s.n());
     conds.push_back(ssph_gradient_weights(s.n(), s.rx.data(), s.ry.data(), s.w.data(), 1.2, eigen,
@@ -256,22 +275,15 @@ TEST_CASE(
     SolveSettings slow = eigen;
     slow.fallback_cond = threshold;
     for (std::size_t k = 0; k < stencils.size(); ++k) {
-      const Stencil& s = stencils[k];
-      const int n = s.n();
-      std::vector<double> gx(n), gy(n), ex(n), ey(n);
-      const SolveResult a = ssph_gradient_weights(n, s.rx.data(), s.ry.data(), s.w.data(), 1.2,
-                                                  fast, gx.data(), gy.data());
-      const SolveResult b = ssph_gradient_weights(n, s.rx.data(), s.ry.data(), s.w.data(), 1.2,
-                                                  slow, ex.data(), ey.data());
+      const TwoSolves two = solve_twice(stencils[k], fast, slow);
+      const SolveResult &a = two.a, &b = two.b;
       REQUIRE(a.mode == b.mode);
       CHECK((b.mode == kSolveSecondOrder) == (conds[k] <= threshold));
       (a.cond_deferred ? deferred : estimated) += 1;
       if (threshold == 20.0) (a.cond_deferred ? deferred20 : estimated20) += 1;
       (a.mode == kSolveSecondOrder ? accepted : rejected) += 1;
       if (!a.cond_deferred) CHECK(same_bits(a.cond, b.cond));
-      int differing = 0;
-      for (int j = 0; j < n; ++j) differing += !same_bits(gx[j], ex[j]) || !same_bits(gy[j], ey[j]);
-      CHECK(differing == 0);
+      CHECK(two.same_weights);
     }
   }
   // The factors decide most rows (random cut stencils: 85 % at the columns' fallback_cond 20,

@@ -1,6 +1,7 @@
 // The particle driver's Green–Naghdi update with cached polar angles must reproduce
 // models::objective_advance bit for bit (particles/material_update.hpp).
 #include <catch2/catch.hpp>
+#include <cstring>
 #include <random>
 
 #include "helpers.hpp"
@@ -37,8 +38,11 @@ TEST_CASE("GreenNaghdiPlaneUpdate is bit-identical to objective_advance's plane 
           update.advance(b, geo::models::sym(embed(L, 0.0)), polar_angle(F), polar_angle(F1), dt);
       REQUIRE(ra.status == rb.status);
       if (ra.status != geo::models::Status::ok) break;
-      REQUIRE(a.stress == b.stress);
-      REQUIRE(a.internal == b.internal);
+      // Bit for bit (== would let -0 equal +0).
+      REQUIRE(std::memcmp(a.stress.data(), b.stress.data(), sizeof(double) * 9) == 0);
+      REQUIRE(a.internal.size() == b.internal.size());
+      REQUIRE(std::memcmp(a.internal.data(), b.internal.data(),
+                          sizeof(double) * a.internal.size()) == 0);
       ++compared;
       F = F1;
     }
