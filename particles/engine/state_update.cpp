@@ -67,10 +67,12 @@ void StateUpdate::advance_particles(const std::vector<problem::Group>& groups,
       continue;
     }
     if (!reference_ && mode[a] == kSolveFailed) d.status[a] = engine::kSingularK;
-    Mat2 f;
+    Mat2 f, L1;  // L1: L at x^{n+1} when computed with F (one loop over the row)
+    const bool fused = !incremental_ && kin.fused_F_and_L();
     if (incremental_) {
       // set below from L
-    } else if (kin.deformation_gradient(d, t, a, f)) {
+    } else if (fused ? kin.deformation_and_velocity_gradient(d, t, a, f, L1)
+                     : kin.deformation_gradient(d, t, a, f)) {
       // f is relative to the operator's reference: after a reset F = F_rel F_ref.
       if (reset) {
         d.F_rel[a] = f;
@@ -88,7 +90,7 @@ void StateUpdate::advance_particles(const std::vector<problem::Group>& groups,
     }
     // G at x^{n+1} uses F^{n+1} (relative to the reference)
     if (reference_) ops.map_reference_row(a, reset ? d.F_rel[a] : d.F_new[a]);
-    Mat2 L = 0.5 * (d.L_A[a] + kin.velocity_gradient(d, t, a));
+    Mat2 L = 0.5 * (d.L_A[a] + (fused ? L1 : kin.velocity_gradient(d, t, a)));
     // options.max_dilation: a body particle whose volume has grown to J_max times its initial
     // one (rho <= rho0 / J_max) has separated from the continuum and dilates no further; L
     // keeps its deviatoric part (docs/particles.md §3.11).
