@@ -24,7 +24,10 @@ class Kinematics {
                             int a, Mat2& F) const;
   /// Whether deformation_and_velocity_gradient applies: Eq. (11) F in the current
   /// configuration (L's G does not depend on F there).
-  bool fused_F_and_L() const { return f_operator_ == FOperator::eq11 && !reference_; }
+  /// Not with options.f_partners "sticking": F then sums over a subset of L's partners.
+  bool fused_F_and_L() const {
+    return f_operator_ == FOperator::eq11 && !reference_ && !sticking_only_;
+  }
   /// deformation_gradient and velocity_gradient in one loop over the row (fused_F_and_L()):
   /// the same accumulators, summed in the same order, so the same bits.
   bool deformation_and_velocity_gradient(const engine::ParticleData& d,
